@@ -11,7 +11,7 @@ target_compile_definitions(paper_experiments PRIVATE
   ARCIK_VERSION="${PROJECT_VERSION}")
 
 # Collision-aware IK on scene files (docs/plan_scene.md) and experiment 3 (docs/experiments.md).
-add_library(arcik_scene_report STATIC scene_report.cpp)
+add_library(arcik_scene_report STATIC scene_report.cpp interruption.cpp)
 target_link_libraries(arcik_scene_report PUBLIC arcik::arcik nlohmann_json::nlohmann_json)
 target_compile_options(arcik_scene_report PRIVATE -Wall -Wextra -Wpedantic)
 target_compile_definitions(arcik_scene_report PRIVATE ARCIK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -4,15 +4,19 @@
 //
 // Exit codes: 0 a collision-free solution within tolerance was found (with --runs N: by at
 // least one run; with --require-all: by every run), 3 none was (the JSON is still written,
-// with the best found), 2 bad input (command line, scene file), 1 a run-time failure (files).
+// with the best found), 2 bad input (command line, scene file), 1 a run-time failure (files),
+// 4 --time-limit reached and 128 + signal for SIGINT / SIGTERM (the best result so far is
+// written, marked as interrupted).
 
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
 
 #include "app_main.hpp"
+#include "interruption.hpp"
 #include <algorithm>
 #include <cctype>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -67,6 +71,7 @@ int run(int argc, char** argv) {
   std::string scene_path, solver_name, out, figure;
   std::uint64_t seed = 1;
   int runs = 1;
+  double time_limit_s = 0.0;
   bool no_penalty = false, no_figure = false, quiet = false, require_all = false, no_plan = false;
   app.add_option("scene", scene_path, "scene file (YAML, docs/scene_format.md)")->required();
   app.add_option("--solver", solver_name, "solver name (default: the scene's, else pso_lm)");
@@ -78,6 +83,10 @@ int run(int argc, char** argv) {
   app.add_flag("--no-penalty", no_penalty,
                "solve the plain reach problem and only check the result for collisions");
   app.add_flag("--no-plan", no_plan, "skip the scene's planning section (IK only)");
+  app.add_option("--time-limit", time_limit_s,
+                 "wall-clock limit in seconds for the whole run (0 = none); then the best so far is written, "
+                 "marked as interrupted, exit status 4")
+      ->capture_default_str();
   app.add_flag("--require-all", require_all, "exit 0 only when every run succeeded (default: at least one)");
   app.add_flag("--quiet", quiet, "no summary on stdout, no progress or notes on stderr");
   try {
@@ -88,6 +97,8 @@ int run(int argc, char** argv) {
     throw BadInput(e.what());
   }
   if (runs < 1) throw BadInput("--runs: must be >= 1 (got " + std::to_string(runs) + ")");
+  if (!std::isfinite(time_limit_s) || time_limit_s < 0.0)
+    throw BadInput("--time-limit: must be a number of seconds >= 0 (0 = none)");
   if (!solver_name.empty()) {
     solver_name = lower(solver_name);
     const auto known = arcik::solverNames();
@@ -109,21 +120,29 @@ int run(int argc, char** argv) {
     ompl::RNG::setSeed(scene.planning.seed);
     ompl::msg::setLogLevel(quiet ? ompl::msg::LOG_NONE : ompl::msg::LOG_WARN);
   }
+  // From here on Ctrl-C, SIGTERM and --time-limit stop the work and keep what it found.
+  const arcik::app::Interruption interruption(time_limit_s);
   const arcik::SceneSetup setup = arcik::makeSceneSetup(scene);
   arcik::SceneRunPlan plan = arcik::scenePlan(scene);
   if (!solver_name.empty()) plan.solver = solver_name;
   if (seed_opt->count() > 0) plan.options.seed = seed;
   plan.runs = runs;
   plan.penalize = !no_penalty;
+  plan.options.stop = interruption.flag();
 
   const Progress progress(quiet, runs);
   const std::vector<arcik::SceneRun> results = arcik::runScene(setup, plan, progress);
 
   // The motion: from the start through the waypoints to the goal (docs/planning.md).
   arcik::SceneMotion motion;
-  if (planning) {
+  if (planning && interruption.requested()) {
+    motion.status = "interrupted";
+    motion.message = "not planned: interrupted (" + interruption.reason() + ") during the IK runs";
+  } else if (planning) {
     if (!quiet) std::fprintf(stderr, "%s: planning with %s...\n", kProgram, scene.planning.options.planner.c_str());
-    const arcik::MotionPlanner planner(setup.checker, scene.planning.options);
+    arcik::PlannerOptions planner_options = scene.planning.options;
+    planner_options.stop = interruption.flag();
+    const arcik::MotionPlanner planner(setup.checker, planner_options);
     std::shared_ptr<const arcik::Solver> ik = arcik::makeSolver(plan.solver);
     if (scene.planning.waypoints.empty()) {
       arcik::IkProblem goal_problem = setup.problem;
@@ -146,9 +165,15 @@ int run(int argc, char** argv) {
   report.plan = &plan;
   report.runs = &results;
   report.summary = arcik::summarizeSceneRuns(results);
-  const bool found = (require_all ? report.summary.successes == report.summary.runs : report.summary.successes > 0) &&
+  report.runs_requested = runs;
+  // Whatever was found until now is the result; a stop request after this point only skips the
+  // figures (the results are complete).
+  report.interrupted_by = interruption.reason();
+  const bool interrupted = !report.interrupted_by.empty();
+  const bool found = (require_all ? report.summary.successes == static_cast<std::size_t>(runs)
+                                  : report.summary.successes > 0) &&
                      (!planning || motion.success);
-  report.exit_status = found ? 0 : kExitNoSolution;
+  report.exit_status = interrupted ? interruption.exitCode() : found ? 0 : kExitNoSolution;
   for (int i = 0; i < argc; ++i) report.command_line += (i ? " " : "") + std::string(argv[i]);
 
   arcik::writeFileAtomically(out, arcik::sceneResultJson(report).dump(1) + "\n");
@@ -166,15 +191,23 @@ int run(int argc, char** argv) {
                   motion.min_clearance_mm, motion.goal_error_mm, motion.planning_time_s, motion.message.c_str());
       std::fprintf(stderr, "%s: wrote %s_trajectory.csv\n", kProgram, base.c_str());
     }
-    if (!no_figure && !motion.waypoints.empty()) {
+    if (!no_figure && !motion.waypoints.empty() && !interruption.requested()) {
       const std::string png = base + "_trajectory.png";
       if (arcik::drawSceneFigure(kProgram, out, png, "", quiet, "trajectory") && !quiet)
         std::fprintf(stderr, "%s: wrote %s\n", kProgram, png.c_str());
     }
   }
-  if (!no_figure && arcik::drawSceneFigure(kProgram, out, figure, "", quiet, planning ? "runs" : "") && !quiet)
+  if (!no_figure && interruption.requested()) {
+    if (!quiet) std::fprintf(stderr, "%s: stop requested: figures not drawn\n", kProgram);
+  } else if (!no_figure && arcik::drawSceneFigure(kProgram, out, figure, "", quiet, planning ? "runs" : "") && !quiet)
     std::fprintf(stderr, "%s: wrote %s\n", kProgram, figure.c_str());
-  if (!found && !quiet) {
+  if (interrupted) {
+    // Always said, even with --quiet: the exit status alone does not tell what was kept.
+    std::fprintf(stderr, "%s: interrupted (%s) after %zu of %d run%s%s; the best result so far is in %s (exit status %d)\n",
+                 kProgram, report.interrupted_by.c_str(), results.size(), runs, runs == 1 ? "" : "s",
+                 planning ? (", motion " + motion.status).c_str() : "",
+                 out.c_str(), report.exit_status);
+  } else if (!found && !quiet) {
     if (planning && !motion.success)
       std::fprintf(stderr, "%s: no collision-free motion to the goal: %s (exit status %d)\n", kProgram,
                    motion.message.c_str(), kExitNoSolution);

@@ -181,6 +181,9 @@ nlohmann::json sceneResultJson(const SceneReport& rep) {
                   {"time_ms", summaryJson(s.time_ms)},
                   {"evaluations", summaryJson(s.evaluations)}};
   j["exit_status"] = rep.exit_status;
+  j["interrupted"] = !rep.interrupted_by.empty();
+  j["interrupted_by"] = rep.interrupted_by.empty() ? nlohmann::json(nullptr) : nlohmann::json(rep.interrupted_by);
+  j["runs_requested"] = std::max<int>(rep.runs_requested, static_cast<int>(rep.runs->size()));
   nlohmann::json runs = nlohmann::json::array();
   for (const SceneRun& r : *rep.runs) runs.push_back(runJson(robot, plan.solver, r));
   j["runs"] = std::move(runs);
@@ -207,7 +210,7 @@ SceneMotion sceneMotion(const PlanResult& plan, const Eigen::Vector3d& goal) {
 SceneMotion sceneMotion(const Trajectory& tr, const Robot& robot) {
   SceneMotion m;
   m.success = tr.success;
-  m.status = tr.success ? "exact" : "failed";
+  m.status = tr.success ? "exact" : tr.interrupted ? "interrupted" : "failed";
   for (const auto& seg : tr.segments)
     if (m.planner.find(seg.planner) == std::string::npos) m.planner += (m.planner.empty() ? "" : "+") + seg.planner;
   m.message = tr.message;
@@ -299,11 +302,16 @@ std::string sceneSummaryText(const SceneReport& rep, int per_run_limit) {
          << " (clearance " << fmt("%.3f", p.distance)
          << " mm); IK does not move from it (a random search), so only the solutions are checked\n";
   }
+  if (!rep.interrupted_by.empty())
+    os << "  INTERRUPTED (" << rep.interrupted_by << ") after " << runs.size() << " of "
+       << std::max<int>(rep.runs_requested, static_cast<int>(runs.size()))
+       << (rep.runs_requested == 1 ? " run" : " runs") << ": the results below are the best found so far\n";
   if (static_cast<int>(runs.size()) <= per_run_limit) {
     for (const SceneRun& r : runs) {
       const auto& c = r.result;
       os << "  run " << r.run << " (seed " << r.seed << "): "
          << (c.success ? "success" : !c.collision_free ? "COLLIDES" : "not within tolerance")
+         << (c.ik.status == SolveStatus::Cancelled ? " (stopped early)" : "")
          << ", error " << fmt("%.3g", c.ik.error_mm) << " mm, clearance " << clearanceText(c.clearance_mm)
          << " (obstacles " << clearanceText(r.obstacle_clearance_mm) << "), "
          << fmt("%.2f", c.ik.time_ms) << " ms, " << c.ik.evaluations << " evaluations\n";

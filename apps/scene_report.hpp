@@ -47,10 +47,13 @@ struct SceneReport {
   const SceneRunPlan* plan = nullptr;
   const std::vector<SceneRun>* runs = nullptr;
   SceneRunSummary summary;
-  int exit_status = 0;       // what plan_scene exits with (0 / 3)
+  int exit_status = 0;       // what plan_scene exits with (0 / 3 / 4 / 128 + signal)
   std::string command_line;
   std::string label;         // optional ("pso, no penalty"); written as "label" when not empty
   const SceneMotion* motion = nullptr;  // written as "trajectory" when planned
+  // Why the work stopped early ("SIGINT", "SIGTERM", "time limit"), "" when it ran to the end.
+  std::string interrupted_by;
+  int runs_requested = 0;    // --runs (the JSON's runs[] may be shorter when interrupted)
 };
 
 // One JSON record of a run: theta, tip, error_mm, collision_free, clearance_mm (null when

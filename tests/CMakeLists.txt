@@ -65,6 +65,11 @@ if(TARGET plan_scene)
                    -DDIR=${CMAKE_BINARY_DIR}/plan_scene_smoke -DCHECK_FIGURE=${ARCIK_CHECK_FIGURE}
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/apps/check_plan_scene.cmake)
   set_tests_properties(plan_scene_end_to_end PROPERTIES LABELS apps)
+  # Ctrl-C, SIGTERM and --time-limit: the best result so far, marked as interrupted.
+  add_test(NAME plan_scene_interrupt
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/apps/check_interrupt.sh $<TARGET_FILE:plan_scene>
+                   ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/plan_scene_interrupt)
+  set_tests_properties(plan_scene_interrupt PROPERTIES LABELS apps TIMEOUT 120)
 endif()
 if(TARGET confined_experiment)
   add_test(NAME confined_experiment_smoke

@@ -1,6 +1,8 @@
 // Behaviour every solver shares, run for every name the factory knows, so a new solver is
 // covered as soon as it is registered.
+#include <atomic>
 #include <catch2/catch.hpp>
+#include <chrono>
 #include <cmath>
 #include <thread>
 
@@ -146,6 +148,43 @@ TEST_CASE("budget, time limit and cancellation stop every solver", "[solver]") {
       CHECK(calls == 3);
       CHECK(r.iterations == 2);
       CHECK(problem.robot().withinBounds(r.theta));
+    }
+  }
+}
+
+TEST_CASE("a stop request ends every solver promptly with the best so far", "[solver][threads]") {
+  const IkProblem problem(dcmSCdcr(), kPaperTarget);
+  for (const auto& name : solverNames()) {
+    DYNAMIC_SECTION(name) {
+      const auto solver = makeSolver(name);
+      std::atomic<bool> stop{true};
+      SolveOptions o;
+      o.tolerance_mm = 0.0;
+      o.seed = 2;
+      o.stop = &stop;
+      // Set before the solve: nothing beyond the first check (evaluation 0 or the first batch).
+      SolveResult r = solver->solve(problem, o);
+      CHECK(r.status == SolveStatus::Cancelled);
+      CHECK_THAT(r.message, Catch::Contains("stopped on request"));
+      CHECK(r.evaluations <= o.population);
+      CHECK(problem.robot().withinBounds(r.theta));
+      CHECK(std::isfinite(r.error_mm));
+
+      // Set from another thread during a long solve (of a target out of reach, so that nothing
+      // converges first): it ends long before its budget, with the best so far.
+      const IkProblem far(dcmSCdcr(), Eigen::Vector3d(300, 0, 300));
+      stop = false;
+      o.iterations = 1000000;
+      std::thread setter([&] {
+        std::this_thread::sleep_for(std::chrono::milliseconds(20));
+        stop = true;
+      });
+      r = solver->solve(far, o);
+      setter.join();
+      CHECK(r.status == SolveStatus::Cancelled);
+      CHECK(r.iterations < o.iterations);
+      CHECK(far.robot().withinBounds(r.theta));
+      CHECK(r.error_mm < (far.target() - tipPosition(far.robot(), far.robot().straightConfiguration())).norm());
     }
   }
 }

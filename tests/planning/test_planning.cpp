@@ -1,4 +1,6 @@
+#include <atomic>
 #include <catch2/catch.hpp>
+#include <chrono>
 #include <cmath>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 #include <ompl/util/Console.h>
@@ -254,6 +256,47 @@ TEST_CASE("bad starts, goals and planner names are reported before planning", "[
     CHECK_THAT(e.what(), Catch::Contains("rrtconnect") && Catch::Contains("bitstar"));
   }
   CHECK(makePlanner("RRT-Connect", mp.spaceInformation())->getName() == "RRTConnect");
+}
+
+TEST_CASE("a stop request interrupts planning, goal sampling and chains", "[planning][threads]") {
+  const auto checker = confinedChecker();
+  const Robot& robot = checker->robot();
+  IkProblem problem(robot, Eigen::Vector3d(40, 100, 180));
+  problem.addTerm(std::make_shared<CollisionPenalty>(checker));
+  auto ik = std::make_shared<PsoLmSolver>();
+  std::atomic<bool> stop{true};
+  PlannerOptions po;
+  po.planner = "rrtstar";
+  po.stop_at_first_solution = false;  // would use all 60 s
+  po.time_limit_s = 60.0;
+  po.stop = &stop;
+  const MotionPlanner mp(checker, po);
+  const Eigen::VectorXd start = robot.straightConfiguration();
+
+  // Already set: nothing is planned, no goal is sampled.
+  PlanResult r = mp.planToTarget(start, problem, ik);
+  CHECK(r.status == PlanStatus::Interrupted);
+  CHECK(r.interrupted);
+  CHECK(r.planning_time_s < 1.0);
+  const Trajectory tr = mp.planThrough(start, {Eigen::Vector3d(40, 100, 180)}, ik);
+  CHECK_FALSE(tr.success);
+  CHECK(tr.interrupted);
+  CHECK_THAT(tr.message, Catch::Contains("interrupted"));
+
+  // Set during RRT*'s improvement phase: the best path so far is returned, collision-free.
+  stop = false;
+  std::thread setter([&] {
+    std::this_thread::sleep_for(std::chrono::milliseconds(1500));
+    stop = true;
+  });
+  r = mp.planToTarget(start, problem, ik);
+  setter.join();
+  INFO(r.message);
+  CHECK(r.interrupted);
+  CHECK(r.planning_time_s < 10.0);
+  REQUIRE(r.status == PlanStatus::Exact);  // RRT* finds a first path well within 1.5 s here
+  CHECK(r.goal_error_mm <= 0.01);
+  CHECK(densePathClearance(robot, r.waypoints) > 0.0);
 }
 
 TEST_CASE("a blocked straight motion is planned around the obstacle", "[planning]") {

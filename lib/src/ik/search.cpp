@@ -32,10 +32,16 @@ bool Search::budgetLeft() {
     stop_ = Stop::Evaluations;
     return false;
   }
-  // The clock costs about as much as an evaluation: look at it every 16.
-  if (options_.time_limit_ms > 0.0 && (evaluations_ & 15) == 0 && elapsedMs() >= options_.time_limit_ms) {
-    stop_ = Stop::Time;
-    return false;
+  // The clock costs about as much as an evaluation: look at it (and the stop flag) every 16.
+  if ((evaluations_ & 15) == 0) {
+    if (stopRequested()) {
+      stop_ = Stop::Requested;
+      return false;
+    }
+    if (options_.time_limit_ms > 0.0 && elapsedMs() >= options_.time_limit_ms) {
+      stop_ = Stop::Time;
+      return false;
+    }
   }
   return true;
 }
@@ -57,6 +63,10 @@ void Search::evaluateBatch(const Eigen::Ref<const Eigen::MatrixXd>& x, Eigen::Re
   constexpr Eigen::Index kClockEvery = 64;
   for (Eigen::Index first = 0; first < n;) {
     if (stop_ != Stop::None) return;
+    if (stopRequested()) {
+      stop_ = Stop::Requested;
+      return;
+    }
     Eigen::Index m = std::min(n - first, kClockEvery);
     if (options_.max_evaluations > 0) {
       const long long left = options_.max_evaluations - evaluations_;
@@ -167,6 +177,7 @@ bool Search::nextIteration() {
     info.elapsed_ms = elapsedMs();
     if (!options_.callback(info)) stop_ = Stop::Cancelled;
   }
+  if (stop_ == Stop::None && stopRequested()) stop_ = Stop::Requested;
   if (stop_ == Stop::None && options_.time_limit_ms > 0.0 && elapsedMs() >= options_.time_limit_ms)
     stop_ = Stop::Time;
   if (stop_ == Stop::None && options_.max_evaluations > 0 && evaluations_ >= options_.max_evaluations)
@@ -203,6 +214,9 @@ SolveResult Search::finish(const std::string& solver_name) {
   } else if (stop_ == Stop::Cancelled) {
     r.status = SolveStatus::Cancelled;
     r.message = "cancelled by the callback";
+  } else if (stop_ == Stop::Requested) {
+    r.status = SolveStatus::Cancelled;
+    r.message = "stopped on request (SolveOptions::stop)";
   } else if (stop_ == Stop::Time) {
     r.status = SolveStatus::TimeLimit;
     r.message = "time limit reached";

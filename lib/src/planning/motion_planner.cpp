@@ -99,6 +99,7 @@ const char* toString(PlanStatus status) {
     case PlanStatus::InvalidStart: return "invalid_start";
     case PlanStatus::InvalidGoal: return "invalid_goal";
     case PlanStatus::Failure: return "failure";
+    case PlanStatus::Interrupted: return "interrupted";
   }
   return "unknown";
 }
@@ -107,6 +108,8 @@ MotionPlanner::MotionPlanner(std::shared_ptr<const CollisionChecker> checker, Pl
     : checker_(std::move(checker)), options_(std::move(options)) {
   if (!checker_) throw ParameterError("checker", "must not be null");
   options_.validate();
+  // Goal sampling solves IK: a stop request ends those solves too.
+  if (!options_.goal.solve.stop) options_.goal.solve.stop = options_.stop;
   si_ = std::make_shared<ob::SpaceInformation>(makeStateSpace(checker_->robot()));
   si_->setStateValidityChecker(
       std::make_shared<CollisionValidityChecker>(si_, checker_, options_.motion_tolerance_mm));
@@ -116,6 +119,8 @@ MotionPlanner::MotionPlanner(std::shared_ptr<const CollisionChecker> checker, Pl
   si_->setStateValidityCheckingResolution(std::min(0.5, step_ / si_->getMaximumExtent()));
   si_->setup();
 }
+
+bool MotionPlanner::stopRequested() const { return options_.stop && options_.stop->load(std::memory_order_relaxed); }
 
 bool MotionPlanner::isValid(const Eigen::VectorXd& q) const {
   return static_cast<const CollisionValidityChecker&>(*si_->getStateValidityChecker()).isValid(q);
@@ -181,15 +186,23 @@ PlanResult MotionPlanner::plan(const Eigen::VectorXd& start, const ob::GoalPtr& 
   if (auto* region = dynamic_cast<IkGoalRegion*>(goal.get()))
     region->setDeadline(t0 + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(options_.time_limit_s)));
   ob::PlannerTerminationCondition ptc = ob::timedPlannerTerminationCondition(options_.time_limit_s);
+  // OMPL evaluates a function condition on every check; a relaxed atomic load is cheap.
+  const ob::PlannerTerminationCondition stop_ptc([this] { return stopRequested(); });
+  if (options_.stop) ptc = ob::plannerOrTerminationCondition(ptc, stop_ptc);
   if (options_.stop_at_first_solution)
     ptc = ob::plannerOrTerminationCondition(ptc, ob::exactSolnPlannerTerminationCondition(pdef));
-  const ob::PlannerStatus status = planner->solve(ptc);
+  const ob::PlannerStatus status = stopRequested() ? ob::PlannerStatus(ob::PlannerStatus::TIMEOUT) : planner->solve(ptc);
   const auto st = ob::PlannerStatus::StatusType(status);
+  r.interrupted = stopRequested();
   if (st == ob::PlannerStatus::EXACT_SOLUTION || st == ob::PlannerStatus::APPROXIMATE_SOLUTION) {
     auto& path = *pdef->getSolutionPath()->as<og::PathGeometric>();
-    if (options_.simplify) {
+    if (options_.simplify && !stopRequested()) {
       og::PathSimplifier simplifier(si_, goal);
-      simplifier.simplify(path, std::max(0.05, 0.25 * options_.time_limit_s));
+      ob::PlannerTerminationCondition simplify_ptc =
+          ob::timedPlannerTerminationCondition(std::max(0.05, 0.25 * options_.time_limit_s));
+      if (options_.stop) simplify_ptc = ob::plannerOrTerminationCondition(simplify_ptc, stop_ptc);
+      // atLeastOnce = false: a stop request must not wait for a full simplification pass.
+      simplifier.simplify(path, simplify_ptc, !options_.stop);
     }
     // Interpolate every segment to at most waypoint_spacing_rad (OMPL's interpolate(count)
     // spreads a total count over the segments, which does not bound the step).
@@ -209,8 +222,17 @@ PlanResult MotionPlanner::plan(const Eigen::VectorXd& start, const ob::GoalPtr& 
     const bool exact = st == ob::PlannerStatus::EXACT_SOLUTION &&
                        (!target || r.goal_error_mm <= options_.goal.tolerance_mm * (1 + 1e-9));
     r.status = exact ? PlanStatus::Exact : PlanStatus::Approximate;
-    r.message = exact ? "path found" : "approximate path: the goal was not reached";
+    r.message = exact ? (r.interrupted ? "path found (interrupted: the best path so far)" : "path found")
+                      : "approximate path: the goal was not reached";
     if (!exact && target) r.message += fmt(" (tip %.4g mm from the target)", r.goal_error_mm);
+    if (!exact && r.interrupted) {
+      r.status = PlanStatus::Interrupted;
+      r.message = "interrupted; the best path so far does not reach the goal" +
+                  (target ? fmt(" (tip %.4g mm from the target)", r.goal_error_mm) : std::string());
+    }
+  } else if (r.interrupted) {
+    r.status = PlanStatus::Interrupted;
+    r.message = "interrupted before a path was found";
   } else if (st == ob::PlannerStatus::TIMEOUT) {
     r.status = PlanStatus::Timeout;
     r.message = fmt("no path within the time limit of %.3g s", options_.time_limit_s);
@@ -257,7 +279,8 @@ PlanResult MotionPlanner::planToTarget(const Eigen::VectorXd& start, const IkPro
     goal = std::make_shared<IkGoalRegion>(si_, ik, problem, options_.goal);
   PlanResult r = plan(start, goal, &problem.target());
   if (auto* lazy = dynamic_cast<LazyIkGoal*>(goal.get())) lazy->stopSampling();
-  if (r.status == PlanStatus::InvalidGoal || (r.status == PlanStatus::Timeout && !goal->as<ob::GoalSampleableRegion>()->canSample())) {
+  if (!r.interrupted &&
+      (r.status == PlanStatus::InvalidGoal || (r.status == PlanStatus::Timeout && !goal->as<ob::GoalSampleableRegion>()->canSample()))) {
     // Say why: one more collision-aware solve gives the best residual and clearance.
     SolveOptions o = options_.goal.solve;
     o.seed = options_.goal.seed;
@@ -289,6 +312,11 @@ Trajectory MotionPlanner::planThrough(const Eigen::VectorXd& start, const std::v
   tr.waypoints.push_back(start);
   tr.tip_path.push_back(tipPosition(robot, start));
   for (std::size_t k = 0; k < targets.size(); ++k) {
+    if (stopRequested()) {
+      tr.interrupted = true;
+      tr.message = "interrupted before target " + std::to_string(k);
+      return tr;
+    }
     // IK: candidates, keep the valid one closest to the previous configuration.
     const auto t_ik = Clock::now();
     std::optional<Eigen::VectorXd> chosen;
@@ -297,6 +325,7 @@ Trajectory MotionPlanner::planThrough(const Eigen::VectorXd& start, const std::v
       IkProblem problem(robot, targets[k]);
       if (chain.penalize_collisions) problem.addTerm(penalty);
       SolveOptions o = chain.solve;
+      if (!o.stop) o.stop = options_.stop;
       o.seed = mixSeed(chain.solve.seed, k, static_cast<std::uint64_t>(c));
       o.tolerance_mm = options_.goal.tolerance_mm;
       if (chain.closest_to_previous) {
@@ -310,6 +339,11 @@ Trajectory MotionPlanner::planThrough(const Eigen::VectorXd& start, const std::v
       if (!chain.closest_to_previous) break;  // independent IK: the first valid solution
     }
     tr.ik_time_ms += 1e3 * secondsSince(t_ik);
+    if (!chosen && stopRequested()) {
+      tr.interrupted = true;
+      tr.message = "interrupted while solving IK for target " + std::to_string(k);
+      return tr;
+    }
     if (!chosen) {
       tr.message = "target " + std::to_string(k) +
                    fmt(": no collision-free IK solution within %.4g mm (best residual %.4g mm)",
@@ -332,6 +366,7 @@ Trajectory MotionPlanner::planThrough(const Eigen::VectorXd& start, const std::v
     tr.planning_time_s += seg.planning_time_s;
     tr.segments.push_back(seg);
     if (!seg.solved()) {
+      tr.interrupted = seg.interrupted;
       tr.message = "segment to target " + std::to_string(k) + ": " + toString(seg.status) + ": " + seg.message;
       return tr;
     }

@@ -67,7 +67,9 @@ struct SceneRun {
 using SceneRunProgress = std::function<void(int done, int total)>;
 
 // Runs plan.runs collision-aware solves of the scene's goal, one after another. Validates the
-// plan (and so the solver name) first.
+// plan (and so the solver name) first. When plan.options.stop is set and becomes true, the
+// current solve ends with its best so far (status Cancelled) and no further run starts: the
+// result then has fewer than plan.runs entries.
 std::vector<SceneRun> runScene(const SceneSetup& setup, const SceneRunPlan& plan,
                                const SceneRunProgress& progress = {});
 

@@ -71,7 +71,8 @@ class Search {
   SolveResult finish(const std::string& solver_name);
 
  private:
-  enum class Stop { None, Evaluations, Time, Cancelled, Converged };
+  enum class Stop { None, Evaluations, Time, Cancelled, Requested, Converged };
+  bool stopRequested() const { return options_.stop && options_.stop->load(std::memory_order_relaxed); }
   bool budgetLeft();
   void noteCandidate(const Eigen::Ref<const Eigen::VectorXd>& q, double f, double position_error_sq);
   bool checkConverged();

@@ -2,6 +2,7 @@
 // The one interface of every IK solver, its common options and its result.
 
 #include <Eigen/Core>
+#include <atomic>
 #include <cstdint>
 #include <functional>
 #include <memory>
@@ -35,6 +36,10 @@ struct SolveOptions {
   std::uint64_t seed = 1;            // every random choice flows from it
   std::optional<Eigen::VectorXd> initial_guess;  // placed in the initial population (clamped)
   IterationCallback callback;        // progress and cancellation; may be empty
+  // Stop request: when *stop becomes true (set from any thread, or from a signal handler:
+  // std::atomic<bool> is lock-free here), the solve ends within a few evaluations with the best
+  // so far, status Cancelled. Not owned; must outlive the solve. nullptr = never.
+  const std::atomic<bool>* stop = nullptr;
 
   void validate(const Robot& robot) const;
 };
@@ -43,7 +48,7 @@ enum class SolveStatus {
   Converged,        // the best configuration is within tolerance_mm and satisfies every term
   BudgetExhausted,  // iterations or evaluations used up without converging
   TimeLimit,        // time_limit_ms reached without converging
-  Cancelled,        // the callback asked to stop
+  Cancelled,        // the callback asked to stop, or SolveOptions::stop was set
 };
 const char* toString(SolveStatus status);
 

@@ -11,6 +11,7 @@
 // any planner exists): plan_scene sets it from the scene's seed.
 
 #include <Eigen/Core>
+#include <atomic>
 #include <memory>
 #include <ompl/base/SpaceInformation.h>
 #include <string>
@@ -35,6 +36,10 @@ struct PlannerOptions {
   double motion_tolerance_mm = 0.5;
   IkGoalOptions goal;                  // task-space goals: tolerance, sample caps, IK budget, seed
   bool lazy_goal = false;              // sample goals in a background thread (LazyIkGoal)
+  // Stop request (any thread, or a signal handler): when *stop becomes true, planning, goal
+  // sampling, simplification and the IK solves of planThrough end promptly; what is unfinished
+  // reports PlanStatus::Interrupted. Not owned; must outlive the planner. nullptr = never.
+  const std::atomic<bool>* stop = nullptr;
 
   void validate() const;
 };
@@ -46,6 +51,7 @@ enum class PlanStatus {
   InvalidStart,  // the start collides or is out of bounds: nothing was planned
   InvalidGoal,   // no valid goal configuration could be found (IK failed or all samples collide)
   Failure,       // anything else OMPL reports
+  Interrupted,   // PlannerOptions::stop was set before a path was found
 };
 const char* toString(PlanStatus status);
 
@@ -60,6 +66,7 @@ struct PlanResult {
   double planning_time_s = 0.0;
   std::string planner;
   std::string message;
+  bool interrupted = false;                // PlannerOptions::stop was set during the query
   bool solved() const { return status == PlanStatus::Exact; }
 };
 
@@ -90,6 +97,7 @@ struct Trajectory {
   double min_clearance_mm = kInfinity;
   double ik_time_ms = 0.0, planning_time_s = 0.0;
   std::string message;
+  bool interrupted = false;                   // PlannerOptions::stop ended it early
 };
 
 class MotionPlanner {
@@ -101,6 +109,7 @@ class MotionPlanner {
   const CollisionChecker& checker() const { return *checker_; }
   const PlannerOptions& options() const { return options_; }
   double motionStepRad() const { return step_; }
+  bool stopRequested() const;              // options().stop is set and true
 
   // Whether q is valid for planning (in bounds, clearance > motion tolerance).
   bool isValid(const Eigen::VectorXd& q) const;
