@@ -169,6 +169,6 @@ double LazyIkGoal::distanceGoal(const ompl::base::State* state) const {
   return sampler_->tipError(toConfiguration(state, static_cast<int>(si_->getStateDimension())));
 }
 
-int LazyIkGoal::attempts() const { return next_attempt_; }
+int LazyIkGoal::attempts() const { return next_attempt_.load(); }
 
 }  // namespace arcik

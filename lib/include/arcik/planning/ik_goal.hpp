@@ -10,6 +10,7 @@
 // destructor before any member it uses is destroyed.
 
 #include <Eigen/Core>
+#include <atomic>
 #include <chrono>
 #include <memory>
 #include <mutex>
@@ -24,6 +25,7 @@
 
 namespace arcik {
 
+// Thread safety: a value type; distinct objects may be used concurrently, one object not.
 struct IkGoalOptions {
   double tolerance_mm = 0.01;    // goal region: tip error at most this
   // MoveIt's ConstrainedGoalSampler stops at 10 samples / 1000 attempts. arcik's default solver
@@ -38,6 +40,7 @@ struct IkGoalOptions {
 };
 
 // The sampling core shared by both goal types: attempt k is deterministic given the options.
+// Thread safety: immutable after construction; const members may be called from any number of threads.
 class IkGoalSampler {
  public:
   IkGoalSampler(ompl::base::SpaceInformationPtr si, std::shared_ptr<const Solver> solver, IkProblem problem,
@@ -59,6 +62,8 @@ class IkGoalSampler {
 };
 
 // A GoalSampleableRegion that solves IK on demand inside sampleGoal().
+// Thread safety: thread-safe (samples guarded by a mutex; sampleGoal solves under it, so concurrent
+// callers wait). One goal per planning query: setDeadline is the query's.
 class IkGoalRegion : public ompl::base::GoalSampleableRegion {
  public:
   IkGoalRegion(const ompl::base::SpaceInformationPtr& si, std::shared_ptr<const Solver> solver, IkProblem problem,
@@ -87,6 +92,7 @@ class IkGoalRegion : public ompl::base::GoalSampleableRegion {
 };
 
 // OMPL's lazy goal: a background thread runs the IK attempts while the planner works.
+// Thread safety: thread-safe (OMPL guards the states; attempts() is atomic); owns one sampling thread.
 class LazyIkGoal : public ompl::base::GoalLazySamples {
  public:
   LazyIkGoal(const ompl::base::SpaceInformationPtr& si, std::shared_ptr<const Solver> solver, IkProblem problem,
@@ -100,7 +106,7 @@ class LazyIkGoal : public ompl::base::GoalLazySamples {
   bool sampleNext(ompl::base::State* state);
 
   std::shared_ptr<IkGoalSampler> sampler_;
-  int next_attempt_ = 0;  // touched by the sampling thread only
+  std::atomic<int> next_attempt_{0};  // written by the sampling thread only; attempts() reads it
 };
 
 }  // namespace arcik
