@@ -7,6 +7,8 @@
 
 namespace arcik {
 
+// Thread safety: a value type; distinct objects may be used concurrently, one object not.
+// Thread safety: reentrant; require() keeps no state.
 class Error : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;

@@ -21,6 +21,7 @@
 
 namespace arcik {
 
+// Thread safety: a value type; distinct objects may be used concurrently, one object not.
 struct ExperimentPlan {
   std::vector<std::string> solvers;  // factory names (makeSolver); order kept in the outputs
   std::uint64_t seed = 1;            // base seed; each solve's seed is experimentSeed(...)
@@ -40,6 +41,7 @@ struct ExperimentPlan {
   void validate() const;
 };
 
+// Thread safety: reentrant; the functions below keep no state; progress is called on the calling thread.
 // The target of experiment 2 at line parameter t (paper section 4.2).
 Eigen::Vector3d lineTarget(double t);
 
@@ -49,6 +51,7 @@ Eigen::Vector3d lineTarget(double t);
 std::uint64_t experimentSeed(std::uint64_t base, const std::string& solver, int experiment, int point, int run);
 
 // One solve, as written to exp1_runs.csv / exp2_points.csv.
+// Thread safety: a value type; distinct objects may be used concurrently, one object not.
 struct SolveRecord {
   int experiment = 0;  // 1 or 2
   std::string solver;  // factory name, lower case
@@ -70,6 +73,7 @@ std::vector<SolveRecord> runExperiment1(const Robot& robot, const ExperimentPlan
 std::vector<SolveRecord> runExperiment2(const Robot& robot, const ExperimentPlan& plan,
                                         const ExperimentProgress& progress = {});
 
+// Thread safety: a value type; distinct objects may be used concurrently, one object not.
 struct SolverSummary {
   std::string solver;
   Summary time_ms;               // SolveResult::time_ms

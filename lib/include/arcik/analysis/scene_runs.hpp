@@ -26,6 +26,7 @@ namespace arcik {
 // clearance to obstacles alone: on a bent robot the nearest self pair is often a few capsules
 // apart along the tube and would hide it), and the IK problem of its goal (without the penalty
 // term: solveCollisionAware adds it).
+// Thread safety: immutable after construction (immutable members); runScene may share one setup between threads.
 struct SceneSetup {
   std::shared_ptr<const CollisionWorld> world;
   std::shared_ptr<const CollisionChecker> checker;
@@ -36,6 +37,7 @@ struct SceneSetup {
 // options; a scene from loadScene has been validated already.
 SceneSetup makeSceneSetup(const Scene& scene);
 
+// Thread safety: a value type; distinct objects may be used concurrently, one object not.
 struct SceneRunPlan {
   std::string solver = "pso_lm";  // factory name (makeSolver)
   SolveOptions options;           // population, iterations, budgets, tolerance; seed = base seed
@@ -47,12 +49,14 @@ struct SceneRunPlan {
   void validate() const;  // ParameterError("SceneRunPlan::runs" / "solver", ...)
 };
 
+// Thread safety: reentrant; the functions below keep no state; progress is called on the calling thread.
 // The plan a scene describes: its solver, options and seed, one penalised run.
 SceneRunPlan scenePlan(const Scene& scene);
 
 // The seed of run `run` (>= 0) from `base` (see the header comment).
 std::uint64_t sceneRunSeed(std::uint64_t base, int run);
 
+// Thread safety: a value type; distinct objects may be used concurrently, one object not.
 struct SceneRun {
   int run = 0;
   std::uint64_t seed = 0;
@@ -71,6 +75,7 @@ using SceneRunProgress = std::function<void(int done, int total)>;
 std::vector<SceneRun> runScene(const SceneSetup& setup, const SceneRunPlan& plan,
                                const SceneRunProgress& progress = {});
 
+// Thread safety: a value type; distinct objects may be used concurrently, one object not.
 struct SceneRunSummary {
   std::size_t runs = 0;
   std::size_t successes = 0;         // within tolerance and collision-free

@@ -13,6 +13,7 @@
 
 namespace arcik {
 
+// Thread safety: a value type; distinct objects may be used concurrently, one object not.
 struct Summary {
   std::size_t count = 0;
   double min = 0.0, max = 0.0;
@@ -31,6 +32,7 @@ struct Summary {
   std::size_t outliers() const { return outliers_low + outliers_high; }
 };
 
+// Thread safety: reentrant; pure functions of their arguments.
 // Throws ParameterError("values", ...) when `values` is empty or holds a NaN or an infinity.
 Summary summarize(std::vector<double> values);
 

@@ -23,6 +23,7 @@ inline bool aabbOverlap(const Aabb& a, const Aabb& b) {
   return (a.min().array() <= b.max().array()).all() && (b.min().array() <= a.max().array()).all();
 }
 
+// Thread safety: immutable after construction; const members may be called from any number of threads.
 class AabbTree {
  public:
   AabbTree() = default;

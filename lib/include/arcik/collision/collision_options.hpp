@@ -3,6 +3,7 @@
 
 namespace arcik {
 
+// Thread safety: a value type; distinct objects may be used concurrently, one object not.
 struct CollisionOptions {
   int capsules_per_section = 8;  // capsules sampling each section's arc (docs/collision.md: why 8)
   bool self_collision = true;    // check non-adjacent capsules of the robot against each other

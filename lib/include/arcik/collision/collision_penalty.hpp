@@ -18,6 +18,7 @@
 
 namespace arcik {
 
+// Thread safety: immutable after construction; const members may be called from any number of threads.
 class CollisionPenalty : public ResidualTerm {
  public:
   // Throws ParameterError when the checker is null or its penalty_weight is not > 0.

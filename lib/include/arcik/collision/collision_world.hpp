@@ -32,12 +32,14 @@ constexpr double kInfinity = std::numeric_limits<double>::infinity();
 
 // A signed distance with the two points realising it (world frame, mm). Negative distance:
 // penetration depth estimate (see docs/collision.md for its accuracy per shape).
+// Thread safety: a value type; distinct objects may be used concurrently, one object not.
 struct PairDistance {
   double distance = kInfinity;
   Eigen::Vector3d on_robot = Eigen::Vector3d::Zero();
   Eigen::Vector3d on_other = Eigen::Vector3d::Zero();
 };
 
+// Thread safety: immutable after construction; const members may be called from any number of threads.
 class CollisionWorld {
  public:
   // Validates every obstacle (ParameterError naming the field and "obstacles[i]") and builds
@@ -82,6 +84,7 @@ inline Aabb capsuleBounds(const Capsule& c) {
 }
 
 // The closest pair found by a clearance query.
+// Thread safety: a value type; distinct objects may be used concurrently, one object not.
 struct ClosestPair {
   double distance = kInfinity;  // signed, mm; kInfinity when there was nothing to check
   int capsule = -1;             // index in the capsule chain
@@ -97,6 +100,8 @@ struct ClosestPair {
 // start of j) is at least 2 (r_i + r_j), with r the sections' tube radii, and j > i + 1.
 // Closer capsules are neighbours along the tube, which no smooth bend can make collide
 // (docs/collision.md).
+// Thread safety: immutable after construction; const members may be called from any number of threads
+// (each passing its own Scratch).
 class CollisionChecker {
  public:
   // Validates the options; the robot and the world must outlive nothing (copied / shared).
@@ -111,6 +116,7 @@ class CollisionChecker {
   const std::vector<std::pair<int, int>>& selfPairs() const { return self_pairs_; }
 
   // Per-thread buffers. After a query, `capsules` holds the chain at the queried q.
+  // Thread safety: not thread-safe; one object per thread (scratch state).
   struct Scratch {
     std::vector<Capsule> capsules;
     std::vector<Eigen::Vector4d> spheres;  // bounding sphere of each capsule (centre, radius)

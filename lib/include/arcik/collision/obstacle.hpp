@@ -11,11 +11,14 @@
 namespace arcik {
 
 // A triangle mesh (from an STL file, or built in code).
+// Thread safety: a value type; distinct objects may be used concurrently, one object not (Obstacle
+// shares its mesh as shared_ptr<const>: read-only).
 struct TriangleMesh {
   std::vector<Eigen::Vector3d> vertices;
   std::vector<Eigen::Vector3i> triangles;  // indices into vertices
 };
 
+// Thread safety: reentrant; readStl and parseStl keep no state between calls.
 // Reads an ASCII or binary STL file, merging bitwise-identical vertices (after `scale`) and
 // dropping triangles that degenerate once merged. Binary is recognised by its size
 // (84 + 50 n bytes), so binary files whose header starts with "solid" are read correctly.
@@ -31,6 +34,7 @@ TriangleMesh parseStl(const std::string& data, const std::string& display_name, 
 enum class ShapeType { Sphere, Box, Cylinder, Capsule, Mesh };
 const char* toString(ShapeType type);
 
+// Thread safety: a value type; distinct objects may be used concurrently, one object not.
 struct Obstacle {
   ShapeType type = ShapeType::Sphere;
   std::string name;                                      // for reports ("obstacles[2]" when unnamed)

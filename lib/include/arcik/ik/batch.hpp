@@ -5,6 +5,8 @@
 // are the same for every thread count (bit-identical to threads = 1) and one target's result
 // can be reproduced with a single solve (batchSeed). The pool is created and joined inside the
 // call: no thread outlives it.
+//
+// Thread safety: reentrant; its workers share `solver` and `base` read-only; options.callback must be thread-safe.
 
 #include <Eigen/Core>
 #include <cstddef>

@@ -3,7 +3,8 @@
 // objective gains w/2 ||q - q_seed||^2. Among the infinitely many IK solutions of a redundant
 // robot (paper section 3.5: "additional constraints ... to choose a suitable solution"), it
 // prefers the one nearest the seed: the previous configuration of a trajectory, say.
-// A soft objective: always satisfied. Immutable and thread-safe.
+// A soft objective: always satisfied.
+// Thread safety: immutable after construction; const members may be called from any number of threads.
 
 #include "arcik/ik/problem.hpp"
 

@@ -10,6 +10,7 @@
 
 namespace arcik {
 
+// Thread safety: a value type; distinct objects may be used concurrently, one object not.
 struct CollisionAwareResult {
   SolveResult ik;               // the solver's result (its message extended when it collides)
   bool collision_free = false;  // no obstacle or self contact at ik.theta (clearance > 0)
@@ -22,6 +23,7 @@ struct CollisionAwareResult {
 // search avoids obstacles; otherwise solve the plain problem and only check the result.
 // Throws ParameterError when the checker is null or belongs to a robot with a different
 // number of sections or variables.
+// Thread safety: reentrant; solver, problem and checker are only read (each call has its own scratch).
 CollisionAwareResult solveCollisionAware(const Solver& solver, const IkProblem& problem,
                                          std::shared_ptr<const CollisionChecker> checker,
                                          const SolveOptions& options, bool penalize = true);

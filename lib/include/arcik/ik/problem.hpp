@@ -16,13 +16,15 @@
 namespace arcik {
 
 // Per-thread scratch of one term (collision buffers, ...). Owned by IkProblem::Workspace.
+// Thread safety: not thread-safe; one object per thread (scratch state).
 class TermScratch {
  public:
   virtual ~TermScratch() = default;
 };
 
-// An extra term of the objective. Implementations are immutable and thread-safe: every
-// mutable buffer lives in the TermScratch that makeScratch() creates for each thread.
+// An extra term of the objective. Every mutable buffer lives in the TermScratch that
+// makeScratch() creates for each thread.
+// Thread safety: immutable after construction; const members may be called from any number of threads.
 class ResidualTerm {
  public:
   virtual ~ResidualTerm() = default;
@@ -42,6 +44,7 @@ class ResidualTerm {
 };
 
 // Everything about one candidate, for results and reports.
+// Thread safety: a value type; distinct objects may be used concurrently, one object not.
 struct Evaluation {
   Eigen::Vector3d tip = Eigen::Vector3d::Zero();
   double error_mm = 0.0;             // ||x_d - x(q)||
@@ -50,6 +53,8 @@ struct Evaluation {
   bool terms_satisfied = true;
 };
 
+// Thread safety: immutable while shared; const members may be called from any number of threads
+// (setTarget and addTerm need the object to themselves).
 class IkProblem {
  public:
   // Throws ModelError / ParameterError for a non-finite target.
@@ -68,6 +73,7 @@ class IkProblem {
   int numResiduals() const { return num_residuals_; }
 
   // Per-thread buffers: create one per thread and pass it to every evaluation.
+  // Thread safety: not thread-safe; one object per thread (scratch state).
   struct Workspace {
     std::vector<std::unique_ptr<TermScratch>> scratch;
     Eigen::VectorXd residuals;

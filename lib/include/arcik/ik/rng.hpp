@@ -8,6 +8,7 @@
 
 namespace arcik::detail {
 
+// Thread safety: not thread-safe; one generator per solve call (scratch state).
 class Rng {
  public:
   explicit Rng(std::uint64_t seed) {

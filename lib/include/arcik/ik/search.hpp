@@ -14,6 +14,7 @@
 
 namespace arcik::detail {
 
+// Thread safety: not thread-safe; one object per solve call (scratch state).
 class Search {
  public:
   Search(const IkProblem& problem, const SolveOptions& options);

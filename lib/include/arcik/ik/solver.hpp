@@ -14,6 +14,7 @@
 namespace arcik {
 
 // What the progress callback sees after each iteration.
+// Thread safety: a value type; distinct objects may be used concurrently, one object not.
 struct IterationInfo {
   int iteration = 0;               // 0 after initialisation, then 1..iterations
   long long evaluations = 0;
@@ -25,6 +26,8 @@ struct IterationInfo {
 using IterationCallback = std::function<bool(const IterationInfo&)>;
 
 // Options common to every solver (Ceres style: defaults in place, validate() throws).
+// Thread safety: a value type; distinct objects may be used concurrently, one object not. The
+// callback runs on the solving thread: options shared by concurrent solves need a thread-safe one.
 struct SolveOptions {
   int population = 20;               // agents / particles / individuals (paper section 4)
   int iterations = 80;               // generations (paper section 4)
@@ -48,6 +51,7 @@ enum class SolveStatus {
 const char* toString(SolveStatus status);
 
 // A solve's outcome, as a value. Not converging is an outcome, not an exception.
+// Thread safety: a value type; distinct objects may be used concurrently, one object not.
 struct SolveResult {
   SolveStatus status = SolveStatus::BudgetExhausted;
   std::string solver;
@@ -73,6 +77,7 @@ namespace detail {
 class Search;
 }
 
+// Thread safety: immutable after construction; solve() is const and reentrant (one solver, any threads).
 class Solver {
  public:
   virtual ~Solver() = default;

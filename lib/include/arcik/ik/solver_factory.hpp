@@ -1,5 +1,6 @@
 #pragma once
 // Solvers by name, for scene files and command lines.
+// Thread safety: reentrant; every call returns a new solver.
 
 #include <memory>
 #include <string>

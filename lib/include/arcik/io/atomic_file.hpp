@@ -10,6 +10,7 @@ namespace arcik {
 // Writes `contents` to `path` atomically, creating missing parent directories. The new file
 // gets the usual permissions (0666 minus the umask). Throws arcik::Error naming the path and
 // the system's reason (strerror) on any failure; the temporary file is then removed.
+// Thread safety: reentrant; concurrent writers of one path each use their own temporary; the last rename wins.
 void writeFileAtomically(const std::string& path, const std::string& contents);
 
 }  // namespace arcik

@@ -26,6 +26,7 @@ namespace arcik {
 // when the error has no position (an unreadable file) and "key: " when it concerns the whole
 // file. Key paths name map keys with dots and list entries with 0-based indices:
 // "obstacles[1].center[2]".
+// Thread safety: a value type; distinct objects may be used concurrently, one object not.
 class SceneError : public Error {
  public:
   SceneError(std::string file, int line, int column, std::string key, std::string message);
@@ -45,24 +46,28 @@ class SceneError : public Error {
 };
 
 // Where a key's value was written (1-based line and column).
+// Thread safety: a value type; distinct objects may be used concurrently, one object not.
 struct SourceLocation {
   int line = 0;
   int column = 0;
 };
 
 // The reach goal: the tip position to reach, within a tolerance.
+// Thread safety: a value type; distinct objects may be used concurrently, one object not.
 struct Goal {
   Eigen::Vector3d position = Eigen::Vector3d::Zero();  // mm, in the robot base frame
   double tolerance = 0.01;                             // mm (>= 0); also solver.options.tolerance_mm
 };
 
 // Which solver to run, with its common options (the solver's own parameters keep their defaults).
+// Thread safety: a value type; distinct objects may be used concurrently, one object not.
 struct SolverSpec {
   std::string name = "pso_lm";  // one of solverNames(), lower case; the hybrid when not given
   SolveOptions options;      // population, iterations, seed, budgets; tolerance_mm = goal.tolerance
 };
 
 // A mesh obstacle whose STL file still has to be read (see loadSceneMeshes).
+// Thread safety: a value type; distinct objects may be used concurrently, one object not.
 struct SceneMeshFile {
   std::size_t obstacle = 0;  // index into Scene::obstacles
   std::string path;          // resolved against the scene file's directory
@@ -71,6 +76,7 @@ struct SceneMeshFile {
 
 // The motion to plan (the `planning:` section, docs/scene_format.md): from the start through the
 // waypoints (task-space targets, in order) to the goal, with an OMPL planner.
+// Thread safety: a value type; distinct objects may be used concurrently, one object not.
 struct PlanningSpec {
   bool enabled = false;                    // a `planning:` section was given
   PlannerOptions options;                  // planner, time limit, simplification, motion tolerance, goal sampling
@@ -79,6 +85,7 @@ struct PlanningSpec {
   std::uint64_t seed = 1;                  // OMPL's RNG and the IK goal samples
 };
 
+// Thread safety: a value type; distinct objects may be used concurrently, one object not.
 struct Scene {
   explicit Scene(Robot robot_) : robot(std::move(robot_)) {}
 
@@ -100,6 +107,7 @@ struct Scene {
   SceneError errorAt(const std::string& key, const std::string& message) const;
 };
 
+// Thread safety: reentrant; parsing and loading keep no state between calls (loadSceneMeshes writes only `scene`).
 // Parses scene text. `display_name` names the text in errors and Scene::path, and its directory
 // is where relative mesh paths are resolved ("" or a bare name: the working directory). Mesh
 // files are checked to exist but not read: obstacles of type Mesh have a null `mesh` until

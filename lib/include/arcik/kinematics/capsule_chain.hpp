@@ -16,6 +16,7 @@
 
 namespace arcik {
 
+// Thread safety: a value type; distinct objects may be used concurrently, one object not.
 struct Capsule {
   Eigen::Vector3d a = Eigen::Vector3d::Zero();  // segment ends on the backbone, base side first
   Eigen::Vector3d b = Eigen::Vector3d::Zero();
@@ -28,6 +29,7 @@ struct Capsule {
 // |angle| > 2 pi the whole circle is within a diameter of the chord, so it is capped there.
 double arcSagitta(double length, double angle);
 
+// Thread safety: reentrant; the functions below read the Robot and write only `out` (one per thread).
 // numSections() * capsules_per_section.
 int numCapsules(const Robot& robot, int capsules_per_section);
 

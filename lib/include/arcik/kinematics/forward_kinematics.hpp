@@ -7,6 +7,8 @@
 //   R_k = Rz(phi) Ry(theta) Rz(-phi)                       (Webster & Jones 2010, tangent-continuous)
 // For phi = pi/2 this is a rotation about x by -theta. The ratios are evaluated without
 // division at theta = 0 (series below 1e-3 rad), so the straight robot is exact and smooth.
+//
+// Thread safety: reentrant; the free functions read the Robot and write only their own outputs (one per thread).
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>

@@ -1,5 +1,6 @@
 #pragma once
 // Robots from the literature.
+// Thread safety: reentrant; every call builds a new Robot.
 
 #include "arcik/model/robot.hpp"
 

@@ -11,6 +11,7 @@
 
 namespace arcik {
 
+// Thread safety: immutable after construction; const members may be called from any number of threads.
 class Robot {
  public:
   // Throws ModelError when the sections do not describe a valid robot.

@@ -7,6 +7,7 @@ namespace arcik {
 
 constexpr double kPi = 3.14159265358979323846;
 
+// Thread safety: a value type; distinct objects may be used concurrently, one object not.
 struct Section {
   double length = 90.0;               // arc length of the backbone, mm (> 0)
   double phi = 0.0;                   // bending-plane angle about the local z axis, rad

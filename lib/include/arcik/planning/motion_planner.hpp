@@ -22,6 +22,7 @@
 
 namespace arcik {
 
+// Thread safety: a value type; distinct objects may be used concurrently, one object not.
 struct PlannerOptions {
   std::string planner = "rrtconnect";  // any name of plannerNames() (planner_factory.hpp)
   double time_limit_s = 5.0;           // per planning query, goal sampling included
@@ -49,6 +50,7 @@ enum class PlanStatus {
 };
 const char* toString(PlanStatus status);
 
+// Thread safety: a value type; distinct objects may be used concurrently, one object not.
 struct PlanResult {
   PlanStatus status = PlanStatus::Failure;
   std::vector<Eigen::VectorXd> waypoints;  // joint space, start first
@@ -64,6 +66,7 @@ struct PlanResult {
 };
 
 // Choosing among IK solutions along a trajectory (the paper's "additional constraints").
+// Thread safety: a value type; distinct objects may be used concurrently, one object not.
 struct ChainOptions {
   // Prefer the collision-free IK solution closest to the previous configuration: warm start
   // from it, add a ClosenessTerm of this weight (mm^2/rad^2), and keep the closest of
@@ -78,6 +81,7 @@ struct ChainOptions {
   void validate() const;
 };
 
+// Thread safety: a value type; distinct objects may be used concurrently, one object not.
 struct Trajectory {
   bool success = false;                       // every target reached and every segment valid
   std::vector<Eigen::VectorXd> targets_theta; // the chosen IK configuration of each target
@@ -92,6 +96,8 @@ struct Trajectory {
   std::string message;
 };
 
+// Thread safety: immutable after construction; plan*() may run concurrently, except with
+// projection planners (kpiece1, bkpiece1, lbkpiece1, sbl, stride, pdst): docs/thread_safety.md.
 class MotionPlanner {
  public:
   // Throws ParameterError for invalid options or a null checker.

@@ -7,6 +7,7 @@
 
 namespace arcik {
 
+// Thread safety: reentrant; every call builds a new planner, which belongs to one planning query.
 // "rrtconnect" (default), "rrt", "rrtstar", "informedrrtstar", "prm", "prmstar", "lazyprm",
 // "bitstar", "kpiece1", "bkpiece1", "lbkpiece1", "est", "biest", "sbl", "fmt", "trrt", "bitrrt",
 // "stride", "pdst" (case-insensitive). Throws ParameterError("planner", ...) listing the names.

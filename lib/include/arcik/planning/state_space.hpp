@@ -11,6 +11,7 @@
 
 namespace arcik {
 
+// Thread safety: reentrant; every call builds a new space; toState writes only `state`.
 // A RealVectorStateSpace with robot.numVariables() dimensions named like
 // robot.variableNames() and bounded by the robot's bounds.
 std::shared_ptr<ompl::base::RealVectorStateSpace> makeStateSpace(const Robot& robot);

@@ -36,6 +36,7 @@ namespace detail {
 // Collision scratch buffers shared out to whichever thread asks (a tiny mutex-guarded pool).
 class ScratchPool {
  public:
+  // Thread safety: thread-safe (the free list is guarded by a mutex); a Lease belongs to one thread.
   explicit ScratchPool(std::shared_ptr<const CollisionChecker> checker) : checker_(std::move(checker)) {}
   struct Lease {
     ScratchPool* pool;
@@ -54,6 +55,7 @@ class ScratchPool {
 };
 }  // namespace detail
 
+// Thread safety: thread-safe (per-call scratch from a mutex-guarded pool).
 class CollisionValidityChecker : public ompl::base::StateValidityChecker {
  public:
   // Valid: within the bounds and minimum signed clearance > margin_mm (obstacles and, when the
@@ -80,6 +82,7 @@ class CollisionValidityChecker : public ompl::base::StateValidityChecker {
 
 // Checks straight joint-space motions at a fixed step (motionStep), bisection order as OMPL's
 // DiscreteMotionValidator, without its unsynchronised counters (so it is safe across threads).
+// Thread safety: thread-safe (no counters; per-call states from the space information).
 class TubeMotionValidator : public ompl::base::MotionValidator {
  public:
   TubeMotionValidator(const ompl::base::SpaceInformationPtr& si, double step_rad);

@@ -19,6 +19,7 @@
 
 namespace arcik {
 
+// Thread safety: a value type; distinct objects may be used concurrently, one object not.
 struct AbcParams {
   // Trials without improvement after which a food source is abandoned. 0 = SN * D (food
   // sources times dimension), Karaboga's recommendation (used by Karaboga & Akay 2009).
@@ -27,6 +28,7 @@ struct AbcParams {
   void validate() const;
 };
 
+// Thread safety: immutable after construction; const members may be called from any number of threads.
 class AbcSolver final : public Solver {
  public:
   explicit AbcSolver(AbcParams params = {});

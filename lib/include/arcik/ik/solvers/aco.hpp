@@ -14,6 +14,7 @@
 
 namespace arcik {
 
+// Thread safety: a value type; distinct objects may be used concurrently, one object not.
 struct AcoParams {
   // k, the archive size. 0 = SolveOptions::population, so the initial archive costs what the
   // other solvers' initial populations cost (Socha & Dorigo use k = 50 with m = 2 ants).
@@ -31,6 +32,7 @@ struct AcoParams {
   void validate() const;
 };
 
+// Thread safety: immutable after construction; const members may be called from any number of threads.
 class AcoSolver final : public Solver {
  public:
   explicit AcoSolver(AcoParams params = {});

@@ -16,6 +16,7 @@
 
 namespace arcik {
 
+// Thread safety: a value type; distinct objects may be used concurrently, one object not.
 struct BatParams {
   double f_min = 0.0;        // lowest pulse frequency (Yang 2010, section 3.1: f in [0, 2])
   double f_max = 2.0;        // highest pulse frequency (Yang 2010)
@@ -36,6 +37,7 @@ struct BatParams {
   void validate() const;
 };
 
+// Thread safety: immutable after construction; const members may be called from any number of threads.
 class BatSolver final : public Solver {
  public:
   explicit BatSolver(BatParams params = {});

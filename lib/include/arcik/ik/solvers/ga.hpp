@@ -14,6 +14,7 @@ namespace arcik {
 // seeds: with NSGA-II's textbook values (binary tournament, pc 0.9, eta_c 15, p_m 1/D, eta_m 20,
 // SBX on half the variables) the GA stalls around 1 mm and 64% of seeds end above 0.5 mm; the
 // stronger selection, wide SBX and frequent fine mutation below bring that to 1.6%.
+// Thread safety: a value type; distinct objects may be used concurrently, one object not.
 struct GaParams {
   // Individuals per tournament, drawn without replacement (Goldberg & Deb 1991; pagmo2 sga
   // param_s). 2 is the binary tournament; 4 converges faster on the IK valley.
@@ -39,6 +40,7 @@ struct GaParams {
   void validate() const;
 };
 
+// Thread safety: immutable after construction; const members may be called from any number of threads.
 class GaSolver final : public Solver {
  public:
   explicit GaSolver(GaParams params = {});

@@ -11,6 +11,7 @@
 
 namespace arcik {
 
+// Thread safety: a value type; distinct objects may be used concurrently, one object not.
 struct LmParams {
   int max_iterations = 40;         // Jacobian evaluations per local run
   double initial_damping = 1e-3;   // lambda_0 as a fraction of max diag(J^T J) (Marquardt 1963)
@@ -23,6 +24,7 @@ struct LmParams {
 // Multi-start LM: initialisation evaluates one start (the initial guess when given, else uniform
 // random); iteration 1 refines it, every later iteration refines a fresh uniform random start.
 // Stops as soon as the result converges. SolveOptions::population is not used.
+// Thread safety: immutable after construction; const members may be called from any number of threads.
 class LmSolver final : public Solver {
  public:
   explicit LmSolver(LmParams params = {});
@@ -39,6 +41,7 @@ class LmSolver final : public Solver {
 namespace detail {
 
 // One local LM run at a time, reusing its buffers (no allocation per step).
+// Thread safety: not thread-safe; one object per solve call (scratch state).
 class LevenbergMarquardt {
  public:
   LevenbergMarquardt(Search& s, const LmParams& params);

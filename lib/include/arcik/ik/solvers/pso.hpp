@@ -9,6 +9,7 @@
 
 namespace arcik {
 
+// Thread safety: a value type; distinct objects may be used concurrently, one object not.
 struct PsoParams {
   double inertia = 0.7298;      // omega; Clerc & Kennedy 2002 constriction equivalent
   double cognitive = 1.49618;   // c1, pull towards the particle's own best (Clerc & Kennedy 2002)
@@ -18,6 +19,7 @@ struct PsoParams {
   void validate() const;
 };
 
+// Thread safety: immutable after construction; const members may be called from any number of threads.
 class PsoSolver final : public Solver {
  public:
   explicit PsoSolver(PsoParams params = {});
@@ -36,6 +38,7 @@ namespace detail {
 // The swarm itself, so hybrids reuse it: the constructor initialises (population evaluations),
 // step() is one iteration (population evaluations). Synchronous: all particles move with the
 // bests of the previous iteration, then the swarm is evaluated as one batch.
+// Thread safety: not thread-safe; one object per solve call (scratch state).
 class Swarm {
  public:
   Swarm(Search& s, const PsoParams& params);

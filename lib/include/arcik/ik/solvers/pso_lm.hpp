@@ -10,6 +10,7 @@
 
 namespace arcik {
 
+// Thread safety: a value type; distinct objects may be used concurrently, one object not.
 struct PsoLmParams {
   PsoParams pso;           // the global stage (pso.hpp)
   LmParams lm;             // the local stage (levenberg_marquardt.hpp)
@@ -18,6 +19,7 @@ struct PsoLmParams {
   void validate() const;
 };
 
+// Thread safety: immutable after construction; const members may be called from any number of threads.
 class PsoLmSolver final : public Solver {
  public:
   explicit PsoLmSolver(PsoLmParams params = {});
