@@ -123,6 +123,21 @@ if(ok0 OR ok1 OR NOT successes EQUAL 0 OR NOT exit_status EQUAL 3 OR NOT nruns E
   message(FATAL_ERROR "obstructed.json: success ${ok0} ${ok1}, exit_status ${exit_status}, runs ${nruns}")
 endif()
 
+# 3b. A start that collides (docs/errors.md E8): the IK runs succeed, no motion can start; exit 3,
+#     the trajectory says invalid_start and what the start collides with.
+run_plan(3 ${SOURCE}/tests/scenes/colliding_start.yaml --out ${DIR}/colliding_start.json --no-figure)
+file(READ ${DIR}/colliding_start.json json)
+string(JSON ok GET "${json}" runs 0 success)
+string(JSON traj_status GET "${json}" trajectory status)
+string(JSON traj_message GET "${json}" trajectory message)
+if(NOT ok OR NOT traj_status STREQUAL "invalid_start" OR NOT traj_message MATCHES "start collides with on_the_axis")
+  message(FATAL_ERROR "colliding_start.json: run success ${ok}, trajectory ${traj_status}: ${traj_message}")
+endif()
+if(NOT last_out MATCHES "note: the start configuration collides with 'on_the_axis'" OR
+   NOT last_err MATCHES "no collision-free motion to the goal")
+  message(FATAL_ERROR "colliding start not reported: ${last_out} ${last_err}")
+endif()
+
 # 4. Bad input: exit 2, one line naming file:line:col and the key, nothing written.
 set(bad_out ${DIR}/bad.json)
 run_plan(2 ${SOURCE}/tests/scenes/broken/negative_radius.yaml --out ${bad_out} --no-figure)

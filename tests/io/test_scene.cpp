@@ -312,6 +312,7 @@ TEST_CASE("every broken scene gives the expected file:line:col: key: message", "
       {"obstacle_not_a_map.yaml", "3:5: obstacles[0]: expected a map with a 'type'"},
       {"nan_value.yaml", "3:18: goal.position[1]: must be a finite number (got .nan)"},
       {"inf_value.yaml", "5:16: obstacles[0].size[1]: must be a finite number (got .inf)"},
+      {"huge_coordinate.yaml", "3:18: goal.position[1]: must be within +-1e9 mm (got 1e+300)"},
       {"negative_radius.yaml", "7:13: obstacles[1].radius: must be > 0 (got -3)"},
       {"zero_box_size.yaml", "3:50: obstacles[0].size[1]: must be > 0 (got 0)"},
       {"negative_section_length.yaml", "4:16: robot.sections[1].length: must be > 0 (got -40)"},

@@ -302,6 +302,8 @@ CollisionChecker::Scratch CollisionChecker::makeScratch() const {
 }
 
 void CollisionChecker::updateChain(const Eigen::VectorXd& q, Scratch& scratch) const {
+  // A NaN pose would be "collision-free" (every comparison with NaN is false): refuse it.
+  if (!q.allFinite()) robot_.checkConfiguration(q, "configuration");
   capsuleChain(robot_, q, options_.capsules_per_section, scratch.capsules);
   scratch.spheres.resize(scratch.capsules.size());
   for (std::size_t i = 0; i < scratch.capsules.size(); ++i) {

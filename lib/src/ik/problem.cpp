@@ -5,19 +5,33 @@
 
 namespace arcik {
 
+namespace {
+
+// Within this the squared residuals cannot overflow; a target 1000 km away is a unit mistake,
+// not a goal.
+constexpr double kMaxTargetMm = 1e9;
+
+void checkTarget(const Eigen::Vector3d& target) {
+  if (!target.allFinite()) throw ParameterError("target", "must be three finite numbers (mm)");
+  if (target.cwiseAbs().maxCoeff() > kMaxTargetMm)
+    throw ParameterError("target", "coordinates must be within +-1e9 mm (arcik works in millimetres)");
+}
+
+}  // namespace
+
 IkProblem::IkProblem(Robot robot, const Eigen::Vector3d& target) : robot_(std::move(robot)), target_(target) {
-  if (!target_.allFinite()) throw ParameterError("target", "must be three finite numbers (mm)");
+  checkTarget(target_);
 }
 
 IkProblem IkProblem::withTarget(const Eigen::Vector3d& target) const {
   IkProblem p(*this);
-  if (!target.allFinite()) throw ParameterError("target", "must be three finite numbers (mm)");
+  checkTarget(target);
   p.target_ = target;
   return p;
 }
 
 void IkProblem::setTarget(const Eigen::Vector3d& target) {
-  if (!target.allFinite()) throw ParameterError("target", "must be three finite numbers (mm)");
+  checkTarget(target);
   target_ = target;
 }
 

@@ -274,7 +274,14 @@ class Parser {
                   (v.node.IsSequence() ? "a list of " + std::to_string(v.node.size()) : describe(v.node)));
     }
     const std::vector<Value> items = list(v);
-    return Eigen::Vector3d(number(items[0], check), number(items[1], check), number(items[2], check));
+    Eigen::Vector3d out;
+    for (int i = 0; i < 3; ++i) {
+      out[i] = number(items[static_cast<std::size_t>(i)], check);
+      // Positions and sizes beyond 1000 km are unit mistakes, and their squares would overflow.
+      if (std::abs(out[i]) > 1e9)
+        fail(items[static_cast<std::size_t>(i)], "must be within +-1e9 mm (got " + num(out[i]) + "); scene lengths are millimetres");
+    }
+    return out;
   }
 
   // A name from a fixed set (shape types, presets, solvers), case-insensitive, returned lower case.

@@ -57,14 +57,14 @@ struct Evaluation {
 // (setTarget and addTerm need the object to themselves).
 class IkProblem {
  public:
-  // Throws ModelError / ParameterError for a non-finite target.
+  // Throws ModelError / ParameterError for a non-finite target or one beyond +-1e9 mm.
   IkProblem(Robot robot, const Eigen::Vector3d& target);
 
   const Robot& robot() const { return robot_; }
   const Eigen::Vector3d& target() const { return target_; }
   // The same problem (robot and terms) for another target.
   IkProblem withTarget(const Eigen::Vector3d& target) const;
-  // Retargets this problem in place (no copy of the robot). Throws ParameterError when not finite.
+  // Retargets this problem in place (no copy of the robot). Throws ParameterError as the constructor.
   void setTarget(const Eigen::Vector3d& target);
 
   void addTerm(std::shared_ptr<const ResidualTerm> term);

@@ -1,0 +1,189 @@
+// The rows of docs/errors.md that no other test file covers on its own: every test case name
+// starts with its row ("E5 ..."), so the catalogue and the tests can be read side by side.
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <limits>
+
+#include "arcik/analysis/scene_runs.hpp"
+#include "arcik/collision/collision_world.hpp"
+#include "arcik/errors.hpp"
+#include "arcik/ik/solver_factory.hpp"
+#include "arcik/ik/solvers/ga.hpp"
+#include "arcik/ik/solvers/pso.hpp"
+#include "arcik/io/scene.hpp"
+#include "arcik/kinematics/forward_kinematics.hpp"
+#include "arcik/model/presets.hpp"
+#include "arcik/planning/motion_planner.hpp"
+
+using namespace arcik;
+
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+std::shared_ptr<const CollisionChecker> sphereChecker() {
+  return std::make_shared<CollisionChecker>(
+      dcmSCdcr(5.0), std::make_shared<CollisionWorld>(std::vector<Obstacle>{Obstacle::sphere({30, 0, 180}, 20)}));
+}
+
+// A binary STL of a UV sphere of radius r with about 2 * rings * segments triangles.
+std::string sphereStl(double r, int rings, int segments) {
+  auto point = [&](int i, int j) {
+    const double t = M_PI * i / rings, p = 2 * M_PI * j / segments;
+    return Eigen::Vector3f(float(r * std::sin(t) * std::cos(p)), float(r * std::sin(t) * std::sin(p)),
+                           float(r * std::cos(t)));
+  };
+  std::vector<std::array<Eigen::Vector3f, 3>> tris;
+  for (int i = 0; i < rings; ++i)
+    for (int j = 0; j < segments; ++j) {
+      const auto a = point(i, j), b = point(i + 1, j), c = point(i + 1, j + 1), d = point(i, j + 1);
+      if (i > 0) tris.push_back({a, b, d});
+      if (i + 1 < rings) tris.push_back({b, c, d});
+    }
+  std::string out(80, ' ');
+  const std::uint32_t n = static_cast<std::uint32_t>(tris.size());
+  out.append(reinterpret_cast<const char*>(&n), 4);
+  for (const auto& t : tris) {
+    const float normal[3] = {0, 0, 0};
+    out.append(reinterpret_cast<const char*>(normal), 12);
+    for (const auto& v : t) out.append(reinterpret_cast<const char*>(v.data()), 12);
+    out.append(2, '\0');
+  }
+  return out;
+}
+
+}  // namespace
+
+TEST_CASE("E5 NaN and inf are refused at every checked library entry point", "[errors][edge]") {
+  const Robot robot = dcmSCdcr(5.0);
+  const Eigen::VectorXd nan_q = Eigen::VectorXd::Constant(4, kNaN);
+  Eigen::VectorXd inf_q = Eigen::VectorXd::Zero(4);
+  inf_q[2] = kInf;
+  // Robot description, targets, options, obstacles.
+  Section s;
+  s.length = kInf;
+  CHECK_THROWS_AS(Robot({s}), ModelError);
+  CHECK_THROWS_AS(IkProblem(robot, Eigen::Vector3d(0, kNaN, 0)), ParameterError);
+  SolveOptions o;
+  o.tolerance_mm = kInf;
+  CHECK_THROWS_AS(makeSolver("pso_lm")->solve(IkProblem(robot, {60, 60, 270}), o), ParameterError);
+  CHECK_THROWS_AS(Obstacle::sphere({kNaN, 0, 0}, 1.0).validate(), ParameterError);
+  CHECK_THROWS_AS(CollisionWorld({Obstacle::sphere({0, 0, 0}, kInf)}), ParameterError);
+  PsoParams p;
+  p.inertia = kNaN;
+  CHECK_THROWS_AS(PsoSolver(p), ParameterError);
+  // Configurations: the checked entry points refuse them instead of calling a NaN pose
+  // collision-free (every comparison with NaN is false).
+  const IkProblem problem(robot, {60, 60, 270});
+  auto ws = problem.makeWorkspace();
+  CHECK_THROWS_AS(problem.evaluate(nan_q, ws), ModelError);
+  const auto checker = sphereChecker();
+  auto scratch = checker->makeScratch();
+  CHECK_THROWS_AS(checker->inCollision(nan_q, scratch), ModelError);
+  CHECK_THROWS_AS(checker->clearance(inf_q, scratch), ModelError);
+  CHECK_THROWS_WITH(checker->closestPair(nan_q, scratch), Catch::Contains("finite"));
+  const MotionPlanner planner(checker);
+  CHECK_FALSE(planner.isValid(nan_q));  // OMPL's validity query answers, it does not throw
+  const PlanResult r = planner.planToConfiguration(nan_q, Eigen::VectorXd::Zero(4));
+  CHECK(r.status == PlanStatus::InvalidStart);
+  // The unchecked hot path (tipPosition) propagates: NaN in, NaN out, never a finite lie.
+  CHECK_FALSE(tipPosition(robot, nan_q).allFinite());
+}
+
+TEST_CASE("E6 targets absurdly far away give a finite, honest failure", "[errors][edge]") {
+  const Robot robot = dcmSCdcr();
+  // Beyond 1e9 mm (where squared residuals would overflow) the target itself is refused.
+  CHECK_THROWS_WITH(IkProblem(robot, Eigen::Vector3d(1e300, 0, 0)), Catch::Contains("within +-1e9 mm"));
+  CHECK_THROWS_AS(IkProblem(robot, {0, 0, 0}).withTarget(Eigen::Vector3d(0, -2e9, 0)), ParameterError);
+  for (const double far : {1e4, 1e6, 1e9}) {
+    const IkProblem problem(robot, Eigen::Vector3d(far, 0, far));
+    for (const auto& name : solverNames()) {
+      INFO(name << " at " << far);
+      SolveOptions o;
+      o.iterations = 5;
+      const SolveResult r = makeSolver(name)->solve(problem, o);
+      CHECK_FALSE(r.converged());
+      CHECK(r.status == SolveStatus::BudgetExhausted);
+      CHECK(robot.withinBounds(r.theta));
+      CHECK(std::isfinite(r.error_mm));
+      CHECK(r.error_mm >= far);  // at least |target| - reach, reported, not hidden
+      CHECK_THAT(r.message, Catch::Contains("best residual"));
+    }
+  }
+}
+
+TEST_CASE("E9 a large mesh (100k triangles) loads and gives correct distances", "[errors][edge][mesh]") {
+  const double radius = 40.0;
+  const std::string stl = sphereStl(radius, 160, 320);  // 101,760 triangles
+  const TriangleMesh mesh = parseStl(stl, "big_sphere.stl");
+  CHECK(mesh.triangles.size() > 100000);
+  const auto shared = std::make_shared<const TriangleMesh>(mesh);
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+  pose.translation() = Eigen::Vector3d(100, 0, 200);
+  const CollisionWorld world({Obstacle::fromMesh(pose, shared)});
+  // The tessellation lies inside the true sphere, at most its sagitta inwards.
+  const double sagitta = radius * (1 - std::cos(M_PI / 160));
+  for (const Eigen::Vector3d& probe : {Eigen::Vector3d(100, 0, 120), Eigen::Vector3d(0, 0, 200),
+                                       Eigen::Vector3d(150, 30, 230)}) {
+    Capsule c;
+    c.a = c.b = probe;
+    c.radius = 1.0;
+    const double expected = (probe - pose.translation()).norm() - radius - 1.0;
+    const double d = world.distance(c, 0).distance;
+    INFO(probe.transpose());
+    CHECK(d >= expected - 1e-6);
+    CHECK(d <= expected + sagitta + 1e-3);
+  }
+}
+
+TEST_CASE("E10 zero obstacles: a valid world, infinite clearance, IK and planning work", "[errors][edge]") {
+  const Scene scene = parseScene("robot: {preset: dcm_s_cdcr}\ngoal: {position: [60, 60, 270]}\nobstacles: []\n"
+                                 "planning: {planner: rrtconnect, time_limit: 5}\n",
+                                 "zero_obstacles.yaml");
+  CHECK(scene.obstacles.empty());
+  const SceneSetup setup = makeSceneSetup(scene);
+  CHECK(setup.world->empty());
+  SceneRunPlan plan = scenePlan(scene);
+  plan.runs = 2;
+  const auto runs = runScene(setup, plan);
+  REQUIRE(runs.size() == 2);
+  for (const auto& r : runs) {
+    CHECK(r.result.success);
+    CHECK(r.result.collision_free);
+    CHECK(r.obstacle_clearance_mm == kInfinity);
+  }
+  const MotionPlanner planner(setup.checker, scene.planning.options);
+  const PlanResult pr = planner.planToConfiguration(scene.start, runs[0].result.ik.theta);
+  CHECK(pr.status == PlanStatus::Exact);
+}
+
+TEST_CASE("E11 absurd but valid solver budgets end by the other limits", "[errors][edge]") {
+  const IkProblem problem(dcmSCdcr(), Eigen::Vector3d(300, 0, 300));  // out of reach: never converges
+  for (const auto& name : solverNames()) {
+    INFO(name);
+    SolveOptions o;
+    o.iterations = std::numeric_limits<int>::max();
+    o.max_evaluations = 5000;
+    SolveResult r = makeSolver(name)->solve(problem, o);
+    CHECK(r.status == SolveStatus::BudgetExhausted);
+    CHECK(r.evaluations <= 5000 + o.population);  // a batch in flight may finish (documented)
+    o.max_evaluations = 0;
+    o.time_limit_ms = 30;
+    r = makeSolver(name)->solve(problem, o);
+    CHECK(r.status == SolveStatus::TimeLimit);
+    CHECK(r.time_ms < 1000.0);
+  }
+  // The largest population the options accept is solved, not refused or crashed on.
+  SolveOptions big;
+  big.population = 1000000;
+  big.iterations = 1;
+  const SolveResult r = makeSolver("pso")->solve(IkProblem(dcmSCdcr(), {60, 60, 270}), big);
+  CHECK(r.evaluations >= 1000000);
+  CHECK(std::isfinite(r.error_mm));
+  GaParams g;
+  g.crossover_probability = 2.0;
+  CHECK_THROWS_AS(GaSolver(g), ParameterError);
+}
