@@ -205,3 +205,62 @@ TEST_CASE("batched FK rejects mismatched shapes", "[fk][batch]") {
   Matrix3X none(3, 0);
   CHECK_NOTHROW(tipPositions(robot, Eigen::MatrixXd::Zero(4, 0), none));
 }
+
+TEST_CASE("shape values within a few ulp of libm on both paths", "[fk][math]") {
+  // One section of length 1 in the plane phi = 0: the tip is (g, 0, h). |t| <= pi takes the
+  // quarter-angle polynomials, beyond that the reduced sin/cos and the general form.
+  std::vector<Section> s(1);
+  s[0].length = 1.0;
+  s[0].theta_min = -7.0;
+  s[0].theta_max = 7.0;
+  const Robot one(s, "one");
+  double worst = 0.0;
+  const int n = 200001;
+  Eigen::MatrixXd q(1, n);
+  for (int i = 0; i < n; ++i) q(0, i) = -7.0 + 14.0 * i / (n - 1);
+  const Matrix3X tips = tipPositions(one, q);
+  for (int i = 0; i < n; ++i) {
+    const double t = q(0, i);
+    const double g = t == 0.0 ? 0.0 : 2.0 * std::pow(std::sin(0.5 * t), 2) / t, h = t == 0.0 ? 1.0 : std::sin(t) / t;
+    const Eigen::Vector3d p = tipPosition(one, q.col(i));
+    worst = std::max({worst, std::abs(p.x() - g), std::abs(p.z() - h), std::abs(p.y())});
+    CHECK(tips.col(i) == p);
+  }
+  CHECK(worst <= 1e-15);
+}
+
+TEST_CASE("bending planes at quarter turns and thetas beyond pi", "[fk][batch]") {
+  // Fixed planes at 0, pi/2, pi, 3 pi/2 (and 2 pi, pi/2 as 1.5707963267948966 + 2e-16): cos/sin
+  // are snapped to 0 and +-1 and the FK permutes coordinates; an oblique plane does not snap.
+  std::vector<Section> s(6);
+  const double phis[] = {kPi, 1.5 * kPi, 2.0 * kPi, kPi / 2 + 2e-16, -kPi / 2, 0.4};
+  const int turns[] = {2, 3, 0, 1, 3, -1};
+  for (int k = 0; k < 6; ++k) {
+    s[static_cast<std::size_t>(k)].length = 30.0 + 10.0 * k;
+    s[static_cast<std::size_t>(k)].phi = phis[k];
+    s[static_cast<std::size_t>(k)].theta_min = -6.5;
+    s[static_cast<std::size_t>(k)].theta_max = 6.5;
+  }
+  s[1].phi_free = true;  // a free plane is never a quarter turn
+  const Robot robot(s, "quarters");
+  for (int k = 0; k < 6; ++k) {
+    const int expected = k == 1 ? -1 : turns[k];
+    CHECK(robot.quarterTurns(k) == expected);
+    if (expected >= 0) {
+      CHECK((robot.cosPhi(k) == 0.0 || std::abs(robot.cosPhi(k)) == 1.0));
+      CHECK((robot.sinPhi(k) == 0.0 || std::abs(robot.sinPhi(k)) == 1.0));
+    }
+  }
+  CHECK(robot.cosPhi(5) == std::cos(0.4));
+  detail::Rng rng(11);
+  const Eigen::MatrixXd q = sampleConfigurations(robot, 101, rng);  // about half the thetas beyond pi
+  const Matrix3X tips = tipPositions(robot, q);
+  double worst = 0.0, worst_chain = 0.0;
+  for (int i = 0; i < q.cols(); ++i) {
+    const Eigen::VectorXd qi = q.col(i);
+    worst = std::max(worst, (tips.col(i) - tipPosition(robot, qi)).cwiseAbs().maxCoeff());
+    worst_chain = std::max(worst_chain, (tips.col(i) - chainTip(robot, qi)).norm());
+  }
+  CHECK(worst <= 1e-12);
+  CHECK(worst_chain <= 1e-10);
+}

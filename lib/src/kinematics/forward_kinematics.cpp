@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 
 #include "arcik/errors.hpp"
 #include "arcik/kinematics/fast_math.hpp"
@@ -80,9 +81,10 @@ namespace {
 // with a single division: for cos t > 0, 1 - cos t = sin^2 t / (1 + cos t) (no cancellation
 // for small t) and both share the denominator (1 + cos t) t; otherwise the plain forms over t.
 // Taylor series below 1e-3 rad (first omitted terms < 1e-19), exact at t = 0. D = double,
-// detail::Double2 or detail::Double4; the choices are blends, not branches.
+// detail::Double2 or detail::Double4; the choices are blends, not branches. The general path,
+// for |t| > pi (arcQuarter below covers the rest).
 template <class D>
-ARCIK_INLINE void arcValues(D l, D t, D c, D s, D& lg, D& lh) {
+ARCIK_INLINE void arcValuesGeneral(D l, D t, D c, D s, D& lg, D& lh) {
   using detail::blend;
   const D t2 = t * t;
   const auto small = detail::absolute(t) < 1e-3;
@@ -96,16 +98,108 @@ ARCIK_INLINE void arcValues(D l, D t, D c, D s, D& lg, D& lh) {
   lh = blend(small, l * h_series, h_ratio);
 }
 
+// Beyond the quarter-angle range: sin/cos (libm beyond the reduced range) and the form above.
+// Scalar, so the single and the batched FK take the same path lane by lane.
+inline void arcFar(double l, double t, double& c, double& s, double& lg, double& lh) {
+  detail::sinCos(t, s, c);
+  arcValuesGeneral(l, t, c, s, lg, lh);
+}
+
+// Up to this |t| arcQuarter is accurate (its quarter angle stays within Cephes' [-pi/4, pi/4]).
+constexpr double kQuarterMax = kPi;
+
+// cos t, sin t, l g and l h for |t| <= kQuarterMax from the quarter angle r = t/4, without
+// division, range reduction or series switch: with sinc r = sin r / r and cos r from Cephes'
+// polynomials (fast_math.hpp), sin(t/2)/(t/2) = sinc r cos r = a and cos(t/2) = 1 - 2 sin^2 r,
+// so h = sin t / t = a cos(t/2), g = (1 - cos t)/t = 2 sin^2(t/2)/t = (t/2) a^2, sin t = t h and
+// cos t = 1 - t g. Smooth and exact at t = 0 (g = 0, h = 1). D = double, Double2 or Double4.
+template <class D>
+ARCIK_INLINE void arcQuarter(D l, D t, D& c, D& s, D& lg, D& lh) {
+  const D r = 0.25 * t, z = r * r;
+  const D sinc = 1.0 + z * detail::sinTail(z);
+  const D cr = 1.0 - 0.5 * z + z * z * detail::cosTail(z);
+  const D sr = r * sinc;
+  const D a = sinc * cr;
+  const D h = a * (1.0 - 2.0 * (sr * sr));
+  const D g = (0.5 * t) * (a * a);
+  s = t * h;
+  c = 1.0 - t * g;
+  lg = l * g;
+  lh = l * h;
+}
+
+// arcQuarter on every lane, arcFar on the (rare) lanes beyond its range.
+ARCIK_INLINE void arcValues(double l, double t, double& c, double& s, double& lg, double& lh) {
+  if (std::abs(t) <= kQuarterMax)
+    arcQuarter(l, t, c, s, lg, lh);
+  else
+    arcFar(l, t, c, s, lg, lh);
+}
+
+template <class D>
+ARCIK_INLINE bool anyLane(D m) {
+  bool any = false;
+  for (std::size_t i = 0; i < sizeof(D) / sizeof(double); ++i) any |= m[i] != 0;
+  return any;
+}
+
+template <class D>
+ARCIK_INLINE void arcFarLanes(D l, D t, D& c, D& s, D& lg, D& lh) {
+  for (std::size_t i = 0; i < sizeof(D) / sizeof(double); ++i)
+    if (!(std::abs(t[i]) <= kQuarterMax)) {
+      double ci, si, lgi, lhi;
+      arcFar(l[i], t[i], ci, si, lgi, lhi);
+      c[i] = ci, s[i] = si, lg[i] = lgi, lh[i] = lhi;
+    }
+}
+
 // One step of the tip recursion, from the tip towards the base (Horner form of Eq. 12):
 // v <- p_k + R_k v with R_k = Rz(phi) Ry(theta) Rz(-phi) and p_k = Rz(phi) (l g, 0, l h), i.e.
 // v <- Rz(phi) ((l g, 0, l h) + Ry(theta) Rz(-phi) v): matrix-vector work only, no 3x3 products.
+// Planes at quarter turns (Robot::quarterTurns) permute coordinates instead: the same IEEE
+// operations as the general form with cos/sin phi in {0, +-1}, minus the trivial ones.
 template <class D>
-ARCIK_INLINE void tipStep(D lg, D lh, D c, D s, D cp, D sp, D& vx, D& vy, D& vz) {
-  const D wx = cp * vx + sp * vy, wy = cp * vy - sp * vx;
-  const D ux = lg + (c * wx + s * vz), uz = lh + (c * vz - s * wx);
-  vx = cp * ux - sp * wy;
-  vy = sp * ux + cp * wy;
-  vz = uz;
+ARCIK_INLINE void tipStep(int turns, D lg, D lh, D c, D s, D cp, D sp, D& vx, D& vy, D& vz) {
+  switch (turns) {
+    case 0: {
+      const D ux = lg + (c * vx + s * vz);
+      vz = lh + (c * vz - s * vx);
+      vx = ux;
+      return;
+    }
+    case 1: {
+      const D uy = lg + (c * vy + s * vz);
+      vz = lh + (c * vz - s * vy);
+      vy = uy;
+      return;
+    }
+    case 2: {
+      const D ux = lg + (s * vz - c * vx);
+      vz = lh + (c * vz + s * vx);
+      vx = -ux;
+      return;
+    }
+    case 3: {
+      const D uy = lg + (s * vz - c * vy);
+      vz = lh + (c * vz + s * vy);
+      vy = -uy;
+      return;
+    }
+    default: {
+      const D wx = cp * vx + sp * vy, wy = cp * vy - sp * vx;
+      const D ux = lg + (c * wx + s * vz), uz = lh + (c * vz - s * wx);
+      vx = cp * ux - sp * wy;
+      vy = sp * ux + cp * wy;
+      vz = uz;
+    }
+  }
+}
+
+inline void planeOf(const Robot& robot, const Eigen::VectorXd& q, int k, double& cp, double& sp) {
+  if (const int i = robot.phiIndex(k); i >= 0)
+    detail::sinCos(q[i], sp, cp);
+  else
+    cp = robot.cosPhi(k), sp = robot.sinPhi(k);
 }
 
 }  // namespace
@@ -114,31 +208,26 @@ Eigen::Vector3d tipPosition(const Robot& robot, const Eigen::VectorXd& q) {
   checkQ(robot, q);
   double vx = 0.0, vy = 0.0, vz = 0.0;
   int k = robot.numSections() - 1;
-  // Two sections at a time in one SSE2 vector: their sin/cos and shape values are independent,
-  // so the pair costs about one section's latency; the recursion itself stays scalar.
+  // Two sections at a time in one SSE2 vector: their shape values are independent, so the pair
+  // costs about one section's latency; the recursion itself stays scalar.
   using SimdDouble = detail::Double2;
   for (; k >= 1; k -= 2) {
-    const SectionState a = sectionState(robot, q, k), b = sectionState(robot, q, k - 1);
-    const SimdDouble th{a.theta, b.theta}, len{a.length, b.length};
+    const SimdDouble th{q[robot.thetaIndex(k)], q[robot.thetaIndex(k - 1)]};
+    const SimdDouble len{robot.section(k).length, robot.section(k - 1).length};
     SimdDouble c, sn, lg, lh;
-    detail::sinCosKernel(th, sn, c);
-    if (!(std::abs(a.theta) <= detail::kSinCosReducedMax && std::abs(b.theta) <= detail::kSinCosReducedMax)) {
-      double s0, c0, s1, c1;
-      detail::sinCos(a.theta, s0, c0);
-      detail::sinCos(b.theta, s1, c1);
-      sn = SimdDouble{s0, s1};
-      c = SimdDouble{c0, c1};
-    }
-    arcValues(len, th, c, sn, lg, lh);
-    tipStep(lg[0], lh[0], c[0], sn[0], a.cp, a.sp, vx, vy, vz);
-    tipStep(lg[1], lh[1], c[1], sn[1], b.cp, b.sp, vx, vy, vz);
+    arcQuarter(len, th, c, sn, lg, lh);
+    if (anyLane(!(detail::absolute(th) <= kQuarterMax))) arcFarLanes(len, th, c, sn, lg, lh);
+    double cp = 0.0, sp = 0.0;
+    if (robot.quarterTurns(k) < 0) planeOf(robot, q, k, cp, sp);
+    tipStep(robot.quarterTurns(k), lg[0], lh[0], c[0], sn[0], cp, sp, vx, vy, vz);
+    if (robot.quarterTurns(k - 1) < 0) planeOf(robot, q, k - 1, cp, sp);
+    tipStep(robot.quarterTurns(k - 1), lg[1], lh[1], c[1], sn[1], cp, sp, vx, vy, vz);
   }
   for (; k >= 0; --k) {
-    const SectionState st = sectionState(robot, q, k);
-    double c, sn, lg, lh;
-    detail::sinCos(st.theta, sn, c);
-    arcValues(st.length, st.theta, c, sn, lg, lh);
-    tipStep(lg, lh, c, sn, st.cp, st.sp, vx, vy, vz);
+    double c, sn, lg, lh, cp = 0.0, sp = 0.0;
+    arcValues(robot.section(k).length, q[robot.thetaIndex(k)], c, sn, lg, lh);
+    if (robot.quarterTurns(k) < 0) planeOf(robot, q, k, cp, sp);
+    tipStep(robot.quarterTurns(k), lg, lh, c, sn, cp, sp, vx, vy, vz);
   }
   return {vx, vy, vz};
 }
@@ -147,48 +236,88 @@ namespace {
 
 // Configurations per block of the batched FK: 4 SIMD vectors per quantity (in registers or L1).
 constexpr int kVectors = 4;
+// Robots with up to this many variables have a block's configurations copied into structure-
+// of-arrays form once (contiguous vector loads); larger ones are gathered lane by lane.
+constexpr int kMaxStaged = 16;
 
-// The same recursion as tipPosition on a block of configurations at once, structure of arrays
-// in SIMD vectors of type D (lanes past `count` compute the straight robot and are dropped).
+// The same recursion as tipPosition on a block of configurations, kLanes at a time in SIMD
+// vectors of type D (structure of arrays; lanes past `count` compute the straight robot and are
+// dropped). Each vector runs the whole recursion in registers; the sections' shape values are
+// independent of each other, so out-of-order execution overlaps them.
 template <class D>
 ARCIK_INLINE void tipBlock(const Robot& robot, const double* q, Eigen::Index stride, int count, double* out,
                            Eigen::Index out_stride) {
   constexpr int kLanes = static_cast<int>(sizeof(D) / sizeof(double));
+  constexpr int kBlock = kVectors * kLanes;
   const int nv = (count + kLanes - 1) / kLanes;  // vectors in use: a short tail wastes < kLanes lanes
-  D vx[kVectors] = {}, vy[kVectors] = {}, vz[kVectors] = {}, th[kVectors] = {}, ph[kVectors] = {};
-  D c[kVectors], sn[kVectors], cp[kVectors], sp[kVectors];
-  // sin/cos of a block's angles: the reduced kernel on every vector, then libm for the rare
-  // arguments outside its range (never within the solvers' bounds).
-  auto blockSinCos = [nv](D(&x)[kVectors], D(&s)[kVectors], D(&co)[kVectors]) {
-    for (int v = 0; v < nv; ++v) detail::sinCosKernel(x[v], s[v], co[v]);
-    for (int v = 0; v < nv; ++v)
-      for (int i = 0; i < kLanes; ++i)
-        if (!(std::abs(x[v][i]) <= detail::kSinCosReducedMax)) {
-          s[v][i] = std::sin(x[v][i]);
-          co[v][i] = std::cos(x[v][i]);
+  const int nvar = robot.numVariables(), ns = robot.numSections();
+  const bool staged = nvar <= kMaxStaged;
+  // stage[j kBlock + lane] = variable j of the block's lane-th configuration (zeros past count).
+  alignas(32) double stage[kMaxStaged * kBlock];
+  // Whether some argument needs the general path (|theta| > kQuarterMax, huge phi): then every
+  // lane is checked; otherwise (always within the solvers' bounds) no lane is.
+  bool rare = !staged;
+  if (staged) {
+    if (count < kBlock) std::fill(stage, stage + nvar * kBlock, 0.0);
+    for (int lane = 0; lane < count; ++lane)
+      for (int j = 0; j < nvar; ++j) stage[j * kBlock + lane] = q[lane * stride + j];
+    for (int k = 0; k < ns; ++k) {
+      const int ti = robot.thetaIndex(k), pi = robot.phiIndex(k);
+      for (int v = 0; v < nv; ++v) {
+        D x;
+        std::memcpy(&x, stage + ti * kBlock + v * kLanes, sizeof(D));
+        rare |= anyLane(!(detail::absolute(x) <= kQuarterMax));
+        if (pi >= 0) {
+          std::memcpy(&x, stage + pi * kBlock + v * kLanes, sizeof(D));
+          rare |= anyLane(!(detail::absolute(x) <= detail::kSinCosReducedMax));
         }
-  };
-  for (int k = robot.numSections() - 1; k >= 0; --k) {
-    const D len = D{} + robot.section(k).length;
-    const int ti = robot.thetaIndex(k), pi = robot.phiIndex(k);
-    for (int lane = 0; lane < count; ++lane) th[lane / kLanes][lane % kLanes] = q[lane * stride + ti];
-    blockSinCos(th, sn, c);
-    if (pi >= 0) {
-      for (int lane = 0; lane < count; ++lane) ph[lane / kLanes][lane % kLanes] = q[lane * stride + pi];
-      blockSinCos(ph, sp, cp);
-    } else {
-      for (int v = 0; v < nv; ++v) cp[v] = D{} + robot.cosPhi(k), sp[v] = D{} + robot.sinPhi(k);
-    }
-    for (int v = 0; v < nv; ++v) {
-      D lg, lh;
-      arcValues(len, th[v], c[v], sn[v], lg, lh);
-      tipStep(lg, lh, c[v], sn[v], cp[v], sp[v], vx[v], vy[v], vz[v]);
+      }
     }
   }
+  // Variable j of the v-th vector's lanes.
+  auto variable = [&](int j, int v) {
+    D x = {};
+    if (staged) {
+      std::memcpy(&x, stage + j * kBlock + v * kLanes, sizeof(D));
+    } else {
+      for (int i = 0; i < kLanes && v * kLanes + i < count; ++i) x[i] = q[(v * kLanes + i) * stride + j];
+    }
+    return x;
+  };
+  alignas(32) double res[3 * kBlock];
+  for (int v = 0; v < nv; ++v) {
+    D vx = {}, vy = {}, vz = {};
+    for (int k = ns - 1; k >= 0; --k) {
+      const D len = D{} + robot.section(k).length;
+      const int pi = robot.phiIndex(k);
+      const D th = variable(robot.thetaIndex(k), v);
+      D c, sn, lg, lh, cp, sp;
+      arcQuarter(len, th, c, sn, lg, lh);
+      if (rare) arcFarLanes(len, th, c, sn, lg, lh);
+      if (pi >= 0) {
+        // sin/cos of a free plane: the reduced kernel, then libm for the rare arguments
+        // outside its range (never within the solvers' bounds).
+        const D ph = variable(pi, v);
+        detail::sinCosKernel(ph, sp, cp);
+        if (rare)
+          for (int i = 0; i < kLanes; ++i)
+            if (!(std::abs(ph[i]) <= detail::kSinCosReducedMax)) {
+              sp[i] = std::sin(ph[i]);
+              cp[i] = std::cos(ph[i]);
+            }
+      } else {
+        cp = D{} + robot.cosPhi(k), sp = D{} + robot.sinPhi(k);
+      }
+      tipStep(robot.quarterTurns(k), lg, lh, c, sn, cp, sp, vx, vy, vz);
+    }
+    std::memcpy(res + v * kLanes, &vx, sizeof(D));
+    std::memcpy(res + kBlock + v * kLanes, &vy, sizeof(D));
+    std::memcpy(res + 2 * kBlock + v * kLanes, &vz, sizeof(D));
+  }
   for (int lane = 0; lane < count; ++lane) {
-    out[lane * out_stride] = vx[lane / kLanes][lane % kLanes];
-    out[lane * out_stride + 1] = vy[lane / kLanes][lane % kLanes];
-    out[lane * out_stride + 2] = vz[lane / kLanes][lane % kLanes];
+    out[lane * out_stride] = res[lane];
+    out[lane * out_stride + 1] = res[kBlock + lane];
+    out[lane * out_stride + 2] = res[2 * kBlock + lane];
   }
 }
 

@@ -46,8 +46,20 @@ Robot::Robot(std::vector<Section> sections, std::string name)
     } else {
       phi_index_.push_back(-1);
     }
-    cos_phi_.push_back(std::cos(s.phi));
-    sin_phi_.push_back(std::sin(s.phi));
+    double c = std::cos(s.phi), sn = std::sin(s.phi);
+    int turns = -1;
+    if (std::abs(sn) <= 1e-15) {
+      sn = 0.0;
+      c = c > 0.0 ? 1.0 : -1.0;
+      turns = c > 0.0 ? 0 : 2;
+    } else if (std::abs(c) <= 1e-15) {
+      c = 0.0;
+      sn = sn > 0.0 ? 1.0 : -1.0;
+      turns = sn > 0.0 ? 1 : 3;
+    }
+    cos_phi_.push_back(c);
+    sin_phi_.push_back(sn);
+    quarter_turns_.push_back(s.phi_free ? -1 : turns);
     total_length_ += s.length;
   }
   num_variables_ = static_cast<int>(lo.size());

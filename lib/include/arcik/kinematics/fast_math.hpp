@@ -52,6 +52,19 @@ ARCIK_INLINE D absolute(D x) {
   return reinterpret_cast<D>(reinterpret_cast<M>(x) & (M{} + 0x7fffffffffffffff));
 }
 
+// Cephes' minimax polynomials for |r| <= pi/4 in z = r^2 (sin.c): sin r = r + r z sinTail(z),
+// cos r = 1 - z/2 + z^2 cosTail(z), each within 1 ulp there.
+template <class D>
+ARCIK_INLINE D sinTail(D z) {
+  return ((((1.58962301576546568060E-10 * z - 2.50507477628578072866E-8) * z + 2.75573136213857245213E-6) * z -
+           1.98412698295895385996E-4) * z + 8.33333333332211858878E-3) * z - 1.66666666666666307295E-1;
+}
+template <class D>
+ARCIK_INLINE D cosTail(D z) {
+  return ((((-1.13585365213876817300E-11 * z + 2.08757008419747316778E-9) * z - 2.75573141792967388112E-7) * z +
+           2.48015872888517045348E-5) * z - 1.38888888888730564116E-3) * z + 4.16666666666665929218E-2;
+}
+
 // The reduced path for |x| <= kSinCosReducedMax (other x give garbage or NaN), D = double,
 // Double2 or Double4. Callers with unbounded input fix up the rare large arguments (sinCos, tipPositions).
 template <class D>
@@ -66,12 +79,8 @@ ARCIK_INLINE void sinCosKernel(D x, D& s, D& c) {
   const D y = 2.0 * n;                              // the same multiple in units of pi/4
   const D r = ((x - y * kDp1) - y * kDp2) - y * kDp3;  // in [-pi/4, pi/4]
   const D z = r * r;
-  const D ps = r + r * z * (((((1.58962301576546568060E-10 * z - 2.50507477628578072866E-8) * z +
-                                2.75573136213857245213E-6) * z - 1.98412698295895385996E-4) * z +
-                              8.33333333332211858878E-3) * z - 1.66666666666666307295E-1);
-  const D pc = 1.0 - 0.5 * z + z * z * (((((-1.13585365213876817300E-11 * z + 2.08757008419747316778E-9) * z -
-                                            2.75573141792967388112E-7) * z + 2.48015872888517045348E-5) * z -
-                                          1.38888888888730564116E-3) * z + 4.16666666666665929218E-2);
+  const D ps = r + r * z * sinTail(z);
+  const D pc = 1.0 - 0.5 * z + z * z * cosTail(z);
   // The quadrant n mod 4 without integer conversion: f = n/4 - round(n/4) is 0, 0.25, +-0.5 or
   // -0.25 for n = 0, 1, 2, 3 (mod 4). sin(r + n pi/2) and cos(r + n pi/2) by quadrant:
   //   0: (s, c)   1: (c, -s)   2: (-s, -c)   3: (-c, s)

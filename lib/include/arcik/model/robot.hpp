@@ -46,14 +46,20 @@ class Robot {
   // Throws ModelError unless q has numVariables() finite entries.
   void checkConfiguration(const Eigen::VectorXd& q, const char* what = "configuration") const;
 
-  // Precomputed cos/sin of fixed bending planes: the FK hot loop reads these.
+  // Precomputed cos/sin of fixed bending planes: the FK hot loop reads these. A plane within
+  // 1e-15 rad of a multiple of pi/2 gets exactly 0 and +-1 (the double nearest pi/2 has cosine
+  // 6.1e-17, which would tilt the plane by that much: below 1e-14 mm at the tip).
   double cosPhi(int k) const { return cos_phi_[static_cast<std::size_t>(k)]; }
   double sinPhi(int k) const { return sin_phi_[static_cast<std::size_t>(k)]; }
+  // Section k's fixed bending plane as quarter turns (0..3: phi = 0, pi/2, pi, 3 pi/2 mod 2 pi,
+  // within 1e-15 rad), or -1 for a free or oblique plane. The FK rotates such planes by
+  // permuting coordinates instead of multiplying.
+  int quarterTurns(int k) const { return quarter_turns_[static_cast<std::size_t>(k)]; }
 
  private:
   std::string name_;
   std::vector<Section> sections_;
-  std::vector<int> theta_index_, phi_index_;
+  std::vector<int> theta_index_, phi_index_, quarter_turns_;
   std::vector<double> cos_phi_, sin_phi_;
   Eigen::VectorXd lower_, upper_;
   int num_variables_ = 0;
