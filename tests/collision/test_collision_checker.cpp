@@ -134,6 +134,52 @@ TEST_CASE("per-capsule clearances match brute force and the minimum", "[collisio
   }
 }
 
+TEST_CASE("per-section broad phase of the clearances equals brute force", "[collision]") {
+  // capsuleClearances with a finite cutoff queries the tree once per section and then filters
+  // per capsule; against every obstacle of a dense world, several cutoffs (negative and 0
+  // included) and capsule counts, with and without self pairs.
+  const Robot robot = dcmSCdcr(5.0);
+  detail::Rng rng(31);
+  std::vector<Obstacle> obs = randomObstacles(300, rng, -150, 250);
+  for (int i = 0; i < 300; ++i) obs.push_back(Obstacle::sphere(randomPoint(rng, -200, 400), rng.uniform(1, 8)));
+  auto world = std::make_shared<CollisionWorld>(obs);
+  int below = 0;
+  for (int per : {1, 3, 8}) {
+    CollisionOptions opt;
+    opt.capsules_per_section = per;
+    opt.self_collision = per != 3;
+    const CollisionChecker checker(robot, world, opt);
+    auto s = checker.makeScratch();
+    std::vector<double> d;
+    for (int t = 0; t < 40; ++t) {
+      const Eigen::VectorXd q = randomConfig(robot, rng);
+      const std::vector<Capsule> caps = capsuleChain(robot, q, per);
+      std::vector<double> brute(caps.size(), kInfinity);
+      for (std::size_t i = 0; i < caps.size(); ++i)
+        for (int o = 0; o < world->size(); ++o) {
+          const double x = world->distance(caps[i], o).distance;
+          CHECK(world->signedDistance(caps[i], o) == x);
+          brute[i] = std::min(brute[i], x);
+        }
+      for (const auto& [i, j] : checker.selfPairs()) {
+        const double x =
+            CollisionChecker::capsuleDistance(caps[static_cast<std::size_t>(i)], caps[static_cast<std::size_t>(j)]).distance;
+        brute[static_cast<std::size_t>(i)] = std::min(brute[static_cast<std::size_t>(i)], x);
+        brute[static_cast<std::size_t>(j)] = std::min(brute[static_cast<std::size_t>(j)], x);
+      }
+      for (double cutoff : {-1.0, 0.0, 2.0, 30.0}) {
+        checker.capsuleClearances(q, s, cutoff, d);
+        REQUIRE(d.size() == caps.size());
+        for (std::size_t i = 0; i < caps.size(); ++i) {
+          CHECK(d[i] == (brute[i] < cutoff ? brute[i] : kInfinity));
+          below += brute[i] < cutoff;
+        }
+      }
+    }
+  }
+  CHECK(below > 100);  // the worlds are dense enough for the cutoffs to matter
+}
+
 TEST_CASE("concurrent queries from two threads give identical results", "[collision]") {
   const Robot robot = dcmSCdcr(5.0);
   detail::Rng rng(99);

@@ -234,6 +234,18 @@ PairDistance CollisionWorld::distance(const Capsule& c, int i) const {
   return distanceFcl(c, i);
 }
 
+double CollisionWorld::signedDistance(const Capsule& c, int i) const {
+  const auto k = static_cast<std::size_t>(i);
+  const Obstacle& o = obstacles_[k];
+  if (o.type == ShapeType::Sphere || o.type == ShapeType::Capsule) {
+    // The same operations as distance() and sweptSphereDistance(), minus the points.
+    Eigen::Vector3d on_capsule, on_obstacle;
+    detail::closestSegmentSegment(c.a, c.b, impl_->p0[k], impl_->p1[k], on_capsule, on_obstacle);
+    return (on_obstacle - on_capsule).norm() - c.radius - o.radius;
+  }
+  return distance(c, i).distance;
+}
+
 bool CollisionWorld::intersects(const Capsule& c, int i) const {
   const auto k = static_cast<std::size_t>(i);
   const Obstacle& o = obstacles_[k];
@@ -298,6 +310,7 @@ CollisionChecker::Scratch CollisionChecker::makeScratch() const {
   Scratch s;
   s.capsules.reserve(static_cast<std::size_t>(num_capsules_));
   s.spheres.reserve(static_cast<std::size_t>(num_capsules_));
+  s.candidates.reserve(static_cast<std::size_t>(world_->size()));
   return s;
 }
 
@@ -390,14 +403,61 @@ ClosestPair CollisionChecker::closestPair(const Eigen::VectorXd& q, Scratch& scr
   return best;
 }
 
+// Per capsule, the smallest signed distance to any obstacle when below the (finite) cutoff, as
+// CollisionWorld::nearest gives it, with one broad-phase query per section instead of one per
+// capsule: the obstacles whose boxes come within the cutoff of the section's capsules' box
+// (per axis: a superset of those within the cutoff of any of its capsules), then per capsule
+// the exact distance of each candidate whose box is not already farther than the best so far.
+// Same minimum as nearest (the order of visits cannot change a minimum).
+void CollisionChecker::obstacleClearances(const std::vector<Capsule>& caps, double cutoff, std::vector<int>& candidates,
+                                          std::vector<double>& out) const {
+  const AabbTree& tree = world_->broadPhase();
+  const int per = options_.capsules_per_section, n = static_cast<int>(caps.size());
+  const double grow = std::max(cutoff, 0.0);
+  for (int first = 0; first < n; first += per) {
+    const int last = std::min(n, first + per);
+    Aabb group;
+    for (int ci = first; ci < last; ++ci) group.extend(capsuleBounds(caps[static_cast<std::size_t>(ci)]));
+    const Aabb query(group.min().array() - grow, group.max().array() + grow);
+    candidates.clear();
+    tree.visitOverlaps(query, [&](int i) {
+      candidates.push_back(i);
+      return true;
+    });
+    if (candidates.empty()) continue;
+    for (int ci = first; ci < last; ++ci) {
+      const Capsule& c = caps[static_cast<std::size_t>(ci)];
+      const Aabb box = capsuleBounds(c);
+      double best = cutoff;  // only distances below the cutoff count
+      bool found = false;
+      for (const int i : candidates) {
+        const Aabb& b = world_->bounds(i);
+        // The boxes' squared gap: a lower bound of the distance (as in AabbTree::visitNear).
+        const double gap2 = (box.min() - b.max()).cwiseMax(b.min() - box.max()).cwiseMax(0.0).squaredNorm();
+        if (gap2 > 0.0 && (best <= 0.0 || gap2 >= best * best)) continue;
+        const double d = world_->signedDistance(c, i);
+        if (d < best) {
+          best = d;
+          found = true;
+        }
+      }
+      if (found) out[static_cast<std::size_t>(ci)] = best;
+    }
+  }
+}
+
 void CollisionChecker::capsuleClearances(const Eigen::VectorXd& q, Scratch& scratch, double cutoff,
                                          std::vector<double>& out) const {
   updateChain(q, scratch);
   const auto& caps = scratch.capsules;
   const auto& sph = scratch.spheres;
   out.assign(static_cast<std::size_t>(num_capsules_), kInfinity);
-  if (!world_->empty())
-    for (std::size_t ci = 0; ci < caps.size(); ++ci) out[ci] = world_->nearest(caps[ci], cutoff).distance;
+  if (!world_->empty()) {
+    if (std::isfinite(cutoff))
+      obstacleClearances(caps, cutoff, scratch.candidates, out);
+    else
+      for (std::size_t ci = 0; ci < caps.size(); ++ci) out[ci] = world_->nearest(caps[ci], cutoff).distance;
+  }
   for (const auto& [i, j] : self_pairs_) {
     const auto a = static_cast<std::size_t>(i), b = static_cast<std::size_t>(j);
     // Skip unless the pair could come below the cutoff and improve one of its two entries.

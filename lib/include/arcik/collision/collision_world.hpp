@@ -56,6 +56,9 @@ class CollisionWorld {
 
   // Signed distance between a capsule and obstacle i (closed form; FCL for meshes).
   PairDistance distance(const Capsule& c, int i) const;
+  // distance(c, i).distance, bit for bit, without the witness points (cheaper for spheres and
+  // capsules: the clearance queries' inner loop).
+  double signedDistance(const Capsule& c, int i) const;
   // The same through FCL's signed distance for every shape (cross-checks the closed forms;
   // libccd GJK/EPA: converges to ~1e-6 mm separated, ~1e-3 mm penetrating).
   PairDistance distanceFcl(const Capsule& c, int i) const;
@@ -114,6 +117,7 @@ class CollisionChecker {
   struct Scratch {
     std::vector<Capsule> capsules;
     std::vector<Eigen::Vector4d> spheres;  // bounding sphere of each capsule (centre, radius)
+    std::vector<int> candidates;           // broad-phase hits of one section (capsuleClearances)
   };
   Scratch makeScratch() const;
 
@@ -138,6 +142,8 @@ class CollisionChecker {
   int num_capsules_ = 0;
   std::vector<std::pair<int, int>> self_pairs_;
   void updateChain(const Eigen::VectorXd& q, Scratch& scratch) const;
+  void obstacleClearances(const std::vector<Capsule>& caps, double cutoff, std::vector<int>& candidates,
+                          std::vector<double>& out) const;
 };
 
 }  // namespace arcik
