@@ -224,7 +224,11 @@ TEST_CASE("shape values within a few ulp of libm on both paths", "[fk][math]") {
     const double g = t == 0.0 ? 0.0 : 2.0 * std::pow(std::sin(0.5 * t), 2) / t, h = t == 0.0 ? 1.0 : std::sin(t) / t;
     const Eigen::Vector3d p = tipPosition(one, q.col(i));
     worst = std::max({worst, std::abs(p.x() - g), std::abs(p.z() - h), std::abs(p.y())});
-    CHECK(tips.col(i) == p);
+#if !defined(__FMA__)
+    CHECK(tips.col(i) == p);  // the same IEEE operations on every path (see above)
+#else
+    CHECK((tips.col(i) - p).cwiseAbs().maxCoeff() <= 1e-15);
+#endif
   }
   CHECK(worst <= 1e-15);
 }
