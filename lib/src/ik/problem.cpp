@@ -58,15 +58,25 @@ void IkProblem::objectives(const Eigen::Ref<const Eigen::MatrixXd>& q, Workspace
   if (f.size() != n || position_error_sq.size() != n)
     throw ParameterError("f", "needs one entry per configuration (" + std::to_string(n) + ")");
   if (ws.tips.cols() < n) ws.tips.resize(3, n);
+  if (ws.column.size() != q.rows()) ws.column.resize(q.rows());
   auto tips = ws.tips.leftCols(n);
-  tipPositions(robot_, q, tips);
+  // The batched FK works in blocks of 16 configurations whose cost is mostly latency: a block
+  // of 1 to 4 costs about as much as 4 scalar tips (about 195 against 53 ns each, measured
+  // on the benchmark machine). A tail of at most 3 configurations (ABC's short batches, GA's
+  // 16 + 2 children) is therefore cheaper with tipPosition, column by column.
+  constexpr Eigen::Index kBlock = 16, kScalarTail = 3;
+  const Eigen::Index tail = n % kBlock <= kScalarTail ? n % kBlock : 0;
+  if (n > tail) tipPositions(robot_, q.leftCols(n - tail), tips.leftCols(n - tail));
+  for (Eigen::Index i = n - tail; i < n; ++i) {
+    ws.column = q.col(i);
+    tips.col(i) = tipPosition(robot_, ws.column);
+  }
   for (Eigen::Index i = 0; i < n; ++i) {
     const double e2 = (target_ - tips.col(i)).squaredNorm();
     position_error_sq[i] = e2;
     f[i] = 0.5 * e2;
   }
   if (terms_.empty()) return;
-  if (ws.column.size() != q.rows()) ws.column.resize(q.rows());
   for (Eigen::Index i = 0; i < n; ++i) {
     ws.column = q.col(i);
     const Eigen::Vector3d tip = tips.col(i);

@@ -77,7 +77,12 @@ void Search::evaluateBatch(const Eigen::Ref<const Eigen::MatrixXd>& x, Eigen::Re
     auto e2 = batch_error_sq_.segment(first, m);
     problem_.objectives(x.middleCols(first, m), ws_, f.segment(first, m), e2);
     evaluations_ += m;
-    for (Eigen::Index i = 0; i < m; ++i) noteCandidate(x.col(first + i), f[first + i], e2[i]);
+    // Noting the columns in turn leaves the first one of smallest f as the best: note only it.
+    Eigen::Index b = -1;
+    double fb = best_objective_;
+    for (Eigen::Index i = 0; i < m; ++i)
+      if (f[first + i] < fb) fb = f[first + (b = i)];
+    if (b >= 0) noteCandidate(x.col(first + b), fb, e2[b]);
     first += m;
   }
 }
