@@ -28,13 +28,44 @@ GaSolver::GaSolver(GaParams params) : params_(params) { params_.validate(); }
 
 namespace {
 
+// x^(eta + 1) and x^(1 / (eta + 1)) for x >= 0, the powers of SBX and polynomial mutation. For
+// an integer eta + 1 (the defaults: 2 and 201) the power is taken by repeated squaring and the
+// small roots by sqrt / cbrt: a few ulp from std::pow, about ten times cheaper (issue 5); any
+// other eta goes to std::pow.
+class EtaPower {
+ public:
+  explicit EtaPower(double eta)
+      : e_(eta + 1.0), inv_(1.0 / (eta + 1.0)), n_(e_ == std::floor(e_) ? static_cast<int>(e_) : 0) {}
+  double power(double x) const {
+    if (n_ == 0) return std::pow(x, e_);
+    double r = 1.0, b = x;
+    for (int k = n_;;) {
+      if (k & 1) r *= b;
+      if ((k >>= 1) == 0) return r;
+      b *= b;
+    }
+  }
+  double root(double x) const {
+    switch (n_) {
+      case 1: return x;
+      case 2: return std::sqrt(x);
+      case 3: return std::cbrt(x);
+      case 4: return std::sqrt(std::sqrt(x));
+      default: return std::pow(x, inv_);
+    }
+  }
+
+ private:
+  double e_, inv_;
+  int n_;  // eta + 1 when it is an integer (eta <= 1000 is validated), else 0
+};
+
 // SBX on one variable, bounded (Deb & Agrawal 1995; the bounded spread factors of Deb's NSGA-II
 // code): children c1 <= c2 around parents y1 < y2 whose spread distribution is cut at the bounds.
-void sbxVariable(double y1, double y2, double lb, double ub, double eta, double u, double& c1, double& c2) {
-  const double e1 = 1.0 / (eta + 1.0);
+void sbxVariable(double y1, double y2, double lb, double ub, const EtaPower& eta, double u, double& c1, double& c2) {
   auto betaq = [&](double beta) {
-    const double alpha = 2.0 - std::pow(beta, -(eta + 1.0));
-    return u <= 1.0 / alpha ? std::pow(u * alpha, e1) : std::pow(1.0 / (2.0 - u * alpha), e1);
+    const double alpha = 2.0 - 1.0 / eta.power(beta);  // 2 - beta^-(eta + 1)
+    return u <= 1.0 / alpha ? eta.root(u * alpha) : eta.root(1.0 / (2.0 - u * alpha));
   };
   const double dy = y2 - y1;
   c1 = 0.5 * ((y1 + y2) - betaq(1.0 + 2.0 * (y1 - lb) / dy) * dy);
@@ -45,15 +76,15 @@ void sbxVariable(double y1, double y2, double lb, double ub, double eta, double 
 }
 
 // Polynomial mutation of one variable, bounded (Deb & Goyal 1996; Deb's NSGA-II code).
-double polynomialMutation(double y, double lb, double ub, double eta, double u) {
-  const double range = ub - lb, e1 = 1.0 / (eta + 1.0);
+double polynomialMutation(double y, double lb, double ub, const EtaPower& eta, double u) {
+  const double range = ub - lb;
   double dq;
   if (u < 0.5) {
     const double xy = 1.0 - (y - lb) / range;
-    dq = std::pow(2.0 * u + (1.0 - 2.0 * u) * std::pow(xy, eta + 1.0), e1) - 1.0;
+    dq = eta.root(2.0 * u + (1.0 - 2.0 * u) * eta.power(xy)) - 1.0;
   } else {
     const double xy = 1.0 - (ub - y) / range;
-    dq = 1.0 - std::pow(2.0 * (1.0 - u) + 2.0 * (u - 0.5) * std::pow(xy, eta + 1.0), e1);
+    dq = 1.0 - eta.root(2.0 * (1.0 - u) + 2.0 * (u - 0.5) * eta.power(xy));
   }
   return std::clamp(y + dq * range, lb, ub);
 }
@@ -70,6 +101,7 @@ void GaSolver::search(detail::Search& s) const {
   const Eigen::VectorXd &lb = s.lower(), &ub = s.upper();
   const double pm = params_.mutation_probability > 0.0 ? params_.mutation_probability : 1.0 / d;
   const int k = params_.tournament_size, elites = params_.elite_count;
+  const EtaPower eta_c(params_.eta_c), eta_m(params_.eta_m);
 
   Eigen::MatrixXd pop, next(d, n);
   Eigen::VectorXd fit, next_fit(n);
@@ -87,7 +119,7 @@ void GaSolver::search(detail::Search& s) const {
   };
   auto mutate = [&](Eigen::VectorXd& c) {
     for (int j = 0; j < d; ++j)
-      if (rng.uniform() < pm && ub[j] > lb[j]) c[j] = polynomialMutation(c[j], lb[j], ub[j], params_.eta_m, rng.uniform());
+      if (rng.uniform() < pm && ub[j] > lb[j]) c[j] = polynomialMutation(c[j], lb[j], ub[j], eta_m, rng.uniform());
   };
 
   while (s.nextIteration()) {
@@ -109,7 +141,7 @@ void GaSolver::search(detail::Search& s) const {
           if (rng.uniform() >= params_.sbx_variable_probability || std::abs(c1[j] - c2[j]) <= 1e-14) continue;
           double y1 = c1[j], y2 = c2[j], a, b;
           if (y1 > y2) std::swap(y1, y2);
-          sbxVariable(y1, y2, lb[j], ub[j], params_.eta_c, rng.uniform(), a, b);
+          sbxVariable(y1, y2, lb[j], ub[j], eta_c, rng.uniform(), a, b);
           if (rng.uniform() < 0.5) std::swap(a, b);
           c1[j] = a;
           c2[j] = b;
