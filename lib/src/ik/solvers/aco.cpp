@@ -37,20 +37,47 @@ void AcoSolver::search(detail::Search& s) const {
     fa.head(k) = fx;
   }
   std::vector<int> order(static_cast<std::size_t>(k + m));
-  // Ranks by objective, ties by position, so the order is the same with every std::sort.
-  auto rank = [&](int n) {
-    for (int i = 0; i < n; ++i)  // a NaN objective (from a faulty term) would break the ordering
+  // Ranks by objective, ties by position (the order a stable sort of all k + m gives), keeping
+  // the best k. Columns 0..k-1 are already in that order after the first call, so each
+  // iteration sorts only its m new ants (insertion sort: m is small) and merges the two runs.
+  auto sanitize = [&](int from, int to) {
+    for (int i = from; i < to; ++i)  // a NaN objective (from a faulty term) would break the ordering
       if (std::isnan(fa[i])) fa[i] = std::numeric_limits<double>::infinity();
-    std::iota(order.begin(), order.begin() + n, 0);
-    std::sort(order.begin(), order.begin() + n, [&](int a, int b) { return fa[a] < fa[b] || (fa[a] == fa[b] && a < b); });
-    for (int r = 0; r < n; ++r) {
-      sorted.col(r) = archive.col(order[static_cast<std::size_t>(r)]);
-      fsorted[r] = fa[order[static_cast<std::size_t>(r)]];
-    }
-    archive.leftCols(n) = sorted.leftCols(n);
-    fa.head(n) = fsorted.head(n);
   };
-  rank(k);
+  auto before = [&](int a, int b) { return fa[a] < fa[b] || (fa[a] == fa[b] && a < b); };
+  auto insertionSort = [&](int from, int to) {
+    for (int i = from; i < to; ++i) order[static_cast<std::size_t>(i)] = i;
+    for (int i = from + 1; i < to; ++i) {
+      const int v = order[static_cast<std::size_t>(i)];
+      int j = i;
+      for (; j > from && before(v, order[static_cast<std::size_t>(j - 1)]); --j)
+        order[static_cast<std::size_t>(j)] = order[static_cast<std::size_t>(j - 1)];
+      order[static_cast<std::size_t>(j)] = v;
+    }
+  };
+  auto keep = [&](int r, int from) {
+    sorted.col(r) = archive.col(from);
+    fsorted[r] = fa[from];
+  };
+  {
+    sanitize(0, k);
+    std::iota(order.begin(), order.begin() + k, 0);
+    std::sort(order.begin(), order.begin() + k, before);
+    for (int r = 0; r < k; ++r) keep(r, order[static_cast<std::size_t>(r)]);
+    archive.leftCols(k) = sorted.leftCols(k);
+    fa.head(k) = fsorted.head(k);
+  }
+  auto rankNew = [&]() {
+    sanitize(k, k + m);
+    insertionSort(k, k + m);
+    int old = 0, fresh = k;  // the sorted archive and the sorted ants, merged
+    for (int r = 0; r < k; ++r) {
+      const bool take_old = fresh == k + m || (old < k && before(old, order[static_cast<std::size_t>(fresh)]));
+      keep(r, take_old ? old++ : order[static_cast<std::size_t>(fresh++)]);
+    }
+    archive.leftCols(k) = sorted.leftCols(k);
+    fa.head(k) = fsorted.head(k);
+  };
 
   // The weights depend only on the rank, so the selection probabilities are fixed.
   // The constant 1/(q k sqrt(2 pi)) cancels in the normalisation; cumulative sums for roulette.
@@ -63,26 +90,38 @@ void AcoSolver::search(detail::Search& s) const {
   }
 
   Eigen::VectorXd ant(d);
+  // sigma of guide l in dimension i depends only on the archive: computed once per iteration
+  // for each guide in use (with the default q nearly every ant follows the best).
+  Eigen::MatrixXd sigma(d, k);
+  std::vector<int> sigma_iteration(static_cast<std::size_t>(k), -1);
+  const double* lo = s.lower().data();
+  const double* hi = s.upper().data();
   while (s.nextIteration()) {
     for (int a = 0; a < m; ++a) {
       const double r = rng.uniform() * total;
       int l = 0;
       while (l < k - 1 && cumulative[l] <= r) ++l;
+      if (sigma_iteration[static_cast<std::size_t>(l)] != s.iteration()) {
+        sigma_iteration[static_cast<std::size_t>(l)] = s.iteration();
+        for (int i = 0; i < d; ++i) {
+          const double mu = archive(i, l);
+          double spread = 0.0;  // mean distance to the guide, times xi: the sigma of Socha & Dorigo
+          for (int e = 0; e < k; ++e) spread += std::abs(archive(i, e) - mu);
+          sigma(i, l) = params_.xi * spread / (k - 1);
+        }
+      }
       for (int i = 0; i < d; ++i) {
-        const double mu = archive(i, l);
-        double spread = 0.0;  // mean distance to the guide, times xi: the sigma of Socha & Dorigo
-        for (int e = 0; e < k; ++e) spread += std::abs(archive(i, e) - mu);
-        const double sigma = params_.xi * spread / (k - 1);
+        const double mu = archive(i, l), sd = sigma(i, l);
         // Truncated Gaussian: draw again until inside the bounds. mu is inside and sigma is at
         // most xi times the range, so each draw lands inside with probability >= ~0.3 (for
         // xi = 0.85); after 64 misses (only for a huge xi) the last draw is clamped.
         double y = mu;
-        if (sigma > 0.0) {
+        if (sd > 0.0) {
           for (int attempt = 0; attempt < 64; ++attempt) {
-            y = mu + sigma * rng.normal();
-            if (y >= s.lower()[i] && y <= s.upper()[i]) break;
+            y = mu + sd * rng.normal();
+            if (y >= lo[i] && y <= hi[i]) break;
           }
-          y = std::clamp(y, s.lower()[i], s.upper()[i]);
+          y = std::clamp(y, lo[i], hi[i]);
         }
         ant[i] = y;
       }
@@ -90,7 +129,7 @@ void AcoSolver::search(detail::Search& s) const {
     }
     // Sampling reads only the archive, so the ants of an iteration are evaluated as one batch.
     s.evaluateBatch(archive.middleCols(k, m), fa.segment(k, m));
-    rank(k + m);  // keep the best k
+    rankNew();  // keep the best k
   }
 }
 
