@@ -52,8 +52,8 @@ double IkProblem::objective(const Eigen::VectorXd& q, Workspace& ws, double* pos
   return f;
 }
 
-void IkProblem::objectives(const Eigen::Ref<const Eigen::MatrixXd>& q, Workspace& ws, Eigen::Ref<Eigen::VectorXd> f,
-                           Eigen::Ref<Eigen::VectorXd> position_error_sq) const {
+void IkProblem::positionObjectives(const Eigen::Ref<const Eigen::MatrixXd>& q, Workspace& ws,
+                                   Eigen::Ref<Eigen::VectorXd> f, Eigen::Ref<Eigen::VectorXd> position_error_sq) const {
   const Eigen::Index n = q.cols();
   if (f.size() != n || position_error_sq.size() != n)
     throw ParameterError("f", "needs one entry per configuration (" + std::to_string(n) + ")");
@@ -76,18 +76,29 @@ void IkProblem::objectives(const Eigen::Ref<const Eigen::MatrixXd>& q, Workspace
     position_error_sq[i] = e2;
     f[i] = 0.5 * e2;
   }
+}
+
+double IkProblem::termsObjective(const Eigen::VectorXd& q, const Eigen::Vector3d& tip, Workspace& ws) const {
+  double f = 0.0;
+  int offset = 3;
+  for (std::size_t t = 0; t < terms_.size(); ++t) {
+    const int m = terms_[t]->size();
+    auto r = ws.residuals.segment(offset, m);
+    terms_[t]->residuals(q, tip, ws.scratch[t].get(), r);
+    f += 0.5 * r.squaredNorm();
+    offset += m;
+  }
+  return f;
+}
+
+void IkProblem::objectives(const Eigen::Ref<const Eigen::MatrixXd>& q, Workspace& ws, Eigen::Ref<Eigen::VectorXd> f,
+                           Eigen::Ref<Eigen::VectorXd> position_error_sq) const {
+  positionObjectives(q, ws, f, position_error_sq);
   if (terms_.empty()) return;
-  for (Eigen::Index i = 0; i < n; ++i) {
+  for (Eigen::Index i = 0; i < q.cols(); ++i) {
     ws.column = q.col(i);
-    const Eigen::Vector3d tip = tips.col(i);
-    int offset = 3;
-    for (std::size_t t = 0; t < terms_.size(); ++t) {
-      const int m = terms_[t]->size();
-      auto r = ws.residuals.segment(offset, m);
-      terms_[t]->residuals(ws.column, tip, ws.scratch[t].get(), r);
-      f[i] += 0.5 * r.squaredNorm();
-      offset += m;
-    }
+    const Eigen::Vector3d tip = ws.tips.col(i);
+    f[i] += termsObjective(ws.column, tip, ws);
   }
 }
 

@@ -20,6 +20,7 @@ Search::Search(const IkProblem& problem, const SolveOptions& options)
       start_(std::chrono::steady_clock::now()) {
   history_.reserve(static_cast<std::size_t>(options.iterations) + 1);
   batch_error_sq_.resize(options.population);
+  ahead_q_.resize(lower_.size());
 }
 
 double Search::elapsedMs() const {
@@ -85,6 +86,31 @@ void Search::evaluateBatch(const Eigen::Ref<const Eigen::MatrixXd>& x, Eigen::Re
     if (b >= 0) noteCandidate(x.col(first + b), fb, e2[b]);
     first += m;
   }
+}
+
+void Search::evaluateAhead(const Eigen::Ref<const Eigen::MatrixXd>& x) {
+  const Eigen::Index n = x.cols();
+  if (ahead_f_.size() < n) {
+    ahead_f_.resize(n);
+    ahead_error_sq_.resize(n);
+    ahead_tips_.resize(3, n);
+  }
+  if (stop_ != Stop::None) return;  // accept() returns +infinity without reading anything
+  problem_.positionObjectives(x, ws_, ahead_f_.head(n), ahead_error_sq_.head(n));
+  // Kept apart: the terms evaluated by accept() may share the workspace's tips.
+  if (!problem_.terms().empty()) ahead_tips_.leftCols(n) = ws_.tips.leftCols(n);
+}
+
+double Search::accept(const Eigen::Ref<const Eigen::VectorXd>& q, Eigen::Index column) {
+  if (!budgetLeft()) return std::numeric_limits<double>::infinity();
+  double f = ahead_f_[column];
+  if (!problem_.terms().empty()) {
+    ahead_q_ = q;
+    f += problem_.termsObjective(ahead_q_, ahead_tips_.col(column), ws_);
+  }
+  ++evaluations_;
+  noteCandidate(q, f, ahead_error_sq_[column]);
+  return f;
 }
 
 bool Search::residualsAndJacobian(const Eigen::VectorXd& q, Eigen::VectorXd& r, Eigen::MatrixXd& jac) {

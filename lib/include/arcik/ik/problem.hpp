@@ -86,6 +86,14 @@ class IkProblem {
   void objectives(const Eigen::Ref<const Eigen::MatrixXd>& q, Workspace& ws, Eigen::Ref<Eigen::VectorXd> f,
                   Eigen::Ref<Eigen::VectorXd> position_error_sq) const;
   void objectives(const Eigen::Ref<const Eigen::MatrixXd>& q, Workspace& ws, Eigen::Ref<Eigen::VectorXd> f) const;
+  // The position part of objectives() alone: the tips of the columns of q into ws.tips (its
+  // first q.cols() columns), 1/2 ||x_d - x(q)||^2 into f and ||x_d - x(q)||^2 into
+  // position_error_sq; no term is evaluated. No allocation once ws has served this batch size.
+  void positionObjectives(const Eigen::Ref<const Eigen::MatrixXd>& q, Workspace& ws, Eigen::Ref<Eigen::VectorXd> f,
+                          Eigen::Ref<Eigen::VectorXd> position_error_sq) const;
+  // sum_t 1/2 ||r_t(q)||^2 for q whose tip is known (0 without terms); the residuals go to
+  // ws.residuals as in residuals().
+  double termsObjective(const Eigen::VectorXd& q, const Eigen::Vector3d& tip, Workspace& ws) const;
   // The stacked residual vector r(q) (position first) into ws.residuals; returns the tip.
   Eigen::Vector3d residuals(const Eigen::VectorXd& q, Workspace& ws) const;
   Evaluation evaluate(const Eigen::VectorXd& q, Workspace& ws) const;

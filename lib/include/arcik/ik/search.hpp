@@ -41,6 +41,18 @@ class Search {
   // next nextIteration()). No allocation once a batch of this size has been seen.
   void evaluateBatch(const Eigen::Ref<const Eigen::MatrixXd>& x, Eigen::Ref<Eigen::VectorXd> f);
 
+  // Evaluation ahead, for algorithms whose later candidates may depend on earlier outcomes
+  // (BA's best, ABC's sources): the tips and position errors of every column of x (each within
+  // the bounds) with one batched FK call, WITHOUT counting them or tracking the best. The
+  // algorithm then calls accept(q, column) for each column it really evaluates, in order: that
+  // evaluates the extra terms, when there are any, counts it and tracks the best exactly as
+  // evaluate(q) would (the same budget and clock checks), and returns f, or +infinity once the
+  // budget is spent. Columns never accepted (candidates the algorithm rebuilt after an outcome
+  // changed them) cost one FK and leave no other trace, so the algorithm stays sequential in
+  // everything but the cost of its FK. No allocation once a batch of this size has been seen.
+  void evaluateAhead(const Eigen::Ref<const Eigen::MatrixXd>& x);
+  double accept(const Eigen::Ref<const Eigen::VectorXd>& q, Eigen::Index column);
+
   // Uniform random point within the bounds.
   void randomPoint(Eigen::Ref<Eigen::VectorXd> out);
   // Fills `population` (dim x n) with uniform random points, the initial guess (clamped) as
@@ -88,6 +100,8 @@ class Search {
   Matrix3X jpos_;
   Eigen::VectorXd qh_;
   Eigen::VectorXd batch_error_sq_;
+  Eigen::VectorXd ahead_f_, ahead_error_sq_, ahead_q_;
+  Matrix3X ahead_tips_;
   long long evaluations_ = 0;
   int iteration_ = -1;
   bool open_ = false;  // an iteration was started and not yet closed by nextIteration()

@@ -46,7 +46,7 @@ void AbcSolver::search(detail::Search& s) const {
   };
   std::vector<Move> moves(static_cast<std::size_t>(sn));
   Eigen::MatrixXd cand(d, sn);
-  Eigen::VectorXd fc(sn);
+  std::vector<char> kept(static_cast<std::size_t>(sn));
   auto draw = [&](int i) {
     const int j = rng.index(d);
     int k = rng.index(sn - 1);
@@ -54,38 +54,48 @@ void AbcSolver::search(detail::Search& s) const {
     return Move{i, j, k, rng.uniform(-1.0, 1.0)};
   };
   // The random draws of a phase do not depend on the outcomes of its visits, so they are made
-  // first; the visits then run in order, in batches of consecutive visits none of which reads
-  // what an earlier one of its batch may write (move t' changes only x(j', source')). Each
-  // batch is evaluated with one batched FK call and gives exactly the sequential result.
+  // first; the visits then run in order. A visit reads x(., source) and x(j, partner) and, when
+  // its candidate is kept, writes x(j, source): the candidates of the next `window` visits are
+  // built from the current sources and evaluated ahead in one batch (Search::evaluateAhead),
+  // then accepted in order until one reads what a kept candidate of the batch changed; from
+  // there they are rebuilt. The result is the sequential visits' (up to the FK's rounding); only
+  // the FK's cost changes. The window grows while batches hold and shrinks when they break.
+  int window = sn;
   auto visitAll = [&](int count) {
     for (int first = 0; first < count;) {
-      int last = first + 1;
-      for (bool independent = true; last < count && independent;) {
-        const Move& m = moves[static_cast<std::size_t>(last)];
-        for (int t = first; t < last && independent; ++t) {
-          const Move& e = moves[static_cast<std::size_t>(t)];
-          independent = e.source != m.source && !(e.source == m.partner && e.j == m.j);
-        }
-        if (independent) ++last;
-      }
-      for (int t = first; t < last; ++t) {
+      const int n_ahead = std::min(window, count - first);
+      for (int t = first; t < first + n_ahead; ++t) {
         const Move& m = moves[static_cast<std::size_t>(t)];
         const int i = m.source, j = m.j;
         cand.col(t - first) = x.col(i);
         cand(j, t - first) = std::clamp(x(j, i) + m.phi * (x(j, i) - x(j, m.partner)), s.lower()[j], s.upper()[j]);
       }
-      s.evaluateBatch(cand.leftCols(last - first), fc.head(last - first));
-      for (int t = first; t < last; ++t) {
-        const int i = moves[static_cast<std::size_t>(t)].source;
-        if (fc[t - first] < fx[i]) {
+      s.evaluateAhead(cand.leftCols(n_ahead));
+      int t = first, kept_from = -1;  // kept_from: the first visit of this batch whose candidate was kept
+      for (; t < first + n_ahead; ++t) {
+        const Move& m = moves[static_cast<std::size_t>(t)];
+        bool stale = false;
+        for (int e = kept_from; e >= 0 && e < t && !stale; ++e) {
+          const Move& k = moves[static_cast<std::size_t>(e)];
+          stale = kept[static_cast<std::size_t>(e - first)] &&
+                  (k.source == m.source || (k.source == m.partner && k.j == m.j));
+        }
+        if (stale) break;
+        const int i = m.source;
+        const double f = s.accept(cand.col(t - first), t - first);
+        const bool better = f < fx[i];
+        kept[static_cast<std::size_t>(t - first)] = better;
+        if (better) {
           x.col(i) = cand.col(t - first);
-          fx[i] = fc[t - first];
+          fx[i] = f;
           trials[i] = 0;
+          if (kept_from < 0) kept_from = t;
         } else {
           ++trials[i];
         }
       }
-      first = last;
+      window = t < first + n_ahead ? std::max(1, window / 2) : std::min(sn, 2 * window);
+      first = t;
     }
   };
 

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <vector>
 
 #include "arcik/errors.hpp"
 #include "arcik/ik/search.hpp"
@@ -25,6 +26,9 @@ BatSolver::BatSolver(BatParams params) : params_(params) { params_.validate(); }
 void BatSolver::search(detail::Search& s) const {
   const int n = s.populationSize(), d = s.dim();
   auto& rng = s.rng();
+  const double* lo = s.lower().data();
+  const double* hi = s.upper().data();
+  const double* range = s.range().data();
   Eigen::MatrixXd x;
   Eigen::VectorXd fx;
   s.initPopulation(x, fx, n);
@@ -33,38 +37,74 @@ void BatSolver::search(detail::Search& s) const {
   Eigen::VectorXd pulse = Eigen::VectorXd::Constant(n, params_.pulse_rate);
   Eigen::Index b;
   fx.minCoeff(&b);
-  Eigen::VectorXd best = x.col(b), cand(d);
+  Eigen::VectorXd best = x.col(b);
   double fbest = fx[b];
+
+  // Yang's loop is sequential: bat i flies relative to x*, which the bats before it may have
+  // moved. Its random draws do not depend on the outcomes (whether bat i walks depends only on
+  // its own pulse rate, updated after its draws), so an iteration's draws are made first, in
+  // Yang's order; then the candidates of the next `window` bats are built with the current x*
+  // and evaluated ahead in one batch (Search::evaluateAhead), and accepted in order until one of
+  // them improves x*: the later ones are then rebuilt with the new x*. The result is the
+  // sequential algorithm's (up to the FK's rounding); only the FK's cost changes. The window
+  // grows while x* holds and shrinks when it moves (improvements come in runs).
+  Eigen::VectorXd freq(n), accept_u(n);
+  Eigen::MatrixXd eps(d, n), cand(d, n), vnew(d, n);
+  std::vector<char> walks(static_cast<std::size_t>(n));
+  int window = n;
 
   while (s.nextIteration()) {
     const double t = s.iteration();
     // <A>, the mean loudness at this time step (Yang 2010, Eq. 5).
     const double step = loud.mean() * params_.walk_scale;
+    const double pulse_now = params_.pulse_rate * (1.0 - std::exp(-params_.gamma * t));
     for (int i = 0; i < n; ++i) {
-      const double freq = params_.f_min + (params_.f_max - params_.f_min) * rng.uniform();
+      freq[i] = params_.f_min + (params_.f_max - params_.f_min) * rng.uniform();
+      walks[static_cast<std::size_t>(i)] = rng.uniform() > pulse[i];
+      if (walks[static_cast<std::size_t>(i)])
+        for (int j = 0; j < d; ++j) eps(j, i) = rng.uniform(-1.0, 1.0);
+      accept_u[i] = rng.uniform();
+    }
+    // Bat i's candidate (and velocity) with the current x*.
+    auto build = [&](int i) {
       for (int j = 0; j < d; ++j) {
-        v(j, i) += (x(j, i) - best[j]) * freq;
-        cand[j] = x(j, i) + v(j, i);
+        const double vj = v(j, i) + (x(j, i) - best[j]) * freq[i];
+        const double c = x(j, i) + vj;
         // Absorbing walls (as PsoSolver): a flight leaving the box drops that velocity component.
         // Yang's simplebounds keeps it; with f >= 0 the term (x_i - x*) f pushes away from x*, so
         // a kept velocity grows until every flight lands on the same corner of the box.
-        if (cand[j] < s.lower()[j] || cand[j] > s.upper()[j]) v(j, i) = 0.0;
+        vnew(j, i) = c < lo[j] || c > hi[j] ? 0.0 : vj;
+        cand(j, i) = c;
       }
-      if (rng.uniform() > pulse[i])
-        for (int j = 0; j < d; ++j) cand[j] = best[j] + rng.uniform(-1.0, 1.0) * step * s.range()[j];
+      if (walks[static_cast<std::size_t>(i)])
+        for (int j = 0; j < d; ++j) cand(j, i) = best[j] + eps(j, i) * step * range[j];
       // Yang's simplebounds: every candidate, flown or walked, is clamped into the box.
-      s.clamp(cand);
-      const double f = s.evaluate(cand);
-      if (rng.uniform() < loud[i] && f < fx[i]) {
-        x.col(i) = cand;
-        fx[i] = f;
-        loud[i] *= params_.alpha;
-        pulse[i] = params_.pulse_rate * (1.0 - std::exp(-params_.gamma * t));
+      for (int j = 0; j < d; ++j) cand(j, i) = std::min(std::max(cand(j, i), lo[j]), hi[j]);
+    };
+    for (int first = 0; first < n;) {
+      const int m = std::min(window, n - first);
+      for (int i = first; i < first + m; ++i) build(i);
+      s.evaluateAhead(cand.middleCols(first, m));
+      int i = first;
+      bool moved = false;
+      while (i < first + m && !moved) {
+        const double f = s.accept(cand.col(i), i - first);
+        v.col(i) = vnew.col(i);
+        if (accept_u[i] < loud[i] && f < fx[i]) {
+          x.col(i) = cand.col(i);
+          fx[i] = f;
+          loud[i] *= params_.alpha;
+          pulse[i] = pulse_now;
+        }
+        if (f < fbest) {
+          fbest = f;
+          best = cand.col(i);
+          moved = true;
+        }
+        ++i;
       }
-      if (f < fbest) {
-        fbest = f;
-        best = cand;
-      }
+      window = moved ? std::max(1, window / 2) : std::min(n, 2 * window);
+      first = i;
     }
   }
 }
