@@ -103,6 +103,66 @@ TEST_CASE("evaluateBatch keeps evaluate's budget accounting", "[solver][batch]")
   CHECK_THAT(r.message, Catch::Contains("evaluation cap"));
 }
 
+namespace {
+
+// Pull, counting its evaluations (single-threaded tests only).
+class CountingPull final : public ResidualTerm {
+ public:
+  std::string name() const override { return "counting pull"; }
+  int size() const override { return 1; }
+  void residuals(const Eigen::VectorXd& q, const Eigen::Vector3d& tip, TermScratch*, Eigen::Ref<Eigen::VectorXd> out) const override {
+    ++calls;
+    out[0] = 3.0 * (q[0] - 0.2) + 1e-3 * tip.z();
+  }
+  mutable int calls = 0;
+};
+
+}  // namespace
+
+TEST_CASE("evaluateAhead and accept keep evaluate's accounting; unaccepted columns leave no trace", "[solver][batch]") {
+  IkProblem problem(dcmSCdcr(), Eigen::Vector3d(60, 60, 270));
+  auto term = std::make_shared<CountingPull>();
+  problem.addTerm(term);
+  auto ws = problem.makeWorkspace();
+  detail::Rng rng(8);
+  Eigen::MatrixXd x(4, 8);
+  for (int i = 0; i < x.size(); ++i) x.data()[i] = rng.uniform(-1.0, 1.0);
+  Eigen::VectorXd f_single(8);
+  for (int i = 0; i < 8; ++i) f_single[i] = problem.objective(x.col(i), ws);
+  Eigen::Index overall;
+  f_single.minCoeff(&overall);
+  SolveOptions o;
+  o.max_evaluations = 4;
+  detail::Search s(problem, o);
+  term->calls = 0;
+  s.evaluateAhead(x);
+  CHECK(term->calls == 0);  // the terms wait for accept()
+  CHECK(s.finish("probe").evaluations == 0);
+  detail::Search t(problem, o);
+  term->calls = 0;  // s.finish() evaluated its (default) best
+  t.evaluateAhead(x);
+  // Accept every column but the overall best, in order, until the cap.
+  std::vector<int> accepted;
+  double best = std::numeric_limits<double>::infinity();
+  for (int i = 0; i < 8; ++i) {
+    if (i == overall) continue;
+    const double f = t.accept(x.col(i), i);
+    if (static_cast<int>(accepted.size()) < 4) {
+      CHECK(std::abs(f - f_single[i]) <= 1e-12 * std::max(1.0, f_single[i]));
+      accepted.push_back(i);
+      best = std::min(best, f);
+    } else {
+      CHECK(f == std::numeric_limits<double>::infinity());
+    }
+  }
+  CHECK(term->calls == 4);
+  CHECK(t.bestObjective() == best);
+  CHECK(t.best() != x.col(overall));
+  CHECK(t.stopped());
+  const SolveResult r = t.finish("probe");
+  CHECK(r.evaluations == 4);
+}
+
 TEST_CASE("solveBatch on 1 and 2 threads equals the sequential solves", "[solver][batch][threads]") {
   const Robot robot = dcmSCdcr();
   const auto targets = randomTargets(robot, 40, 99);
