@@ -174,7 +174,10 @@ TEST_CASE("E11 absurd but valid solver budgets end by the other limits", "[error
     o.time_limit_ms = 30;
     r = makeSolver(name)->solve(problem, o);
     CHECK(r.status == SolveStatus::TimeLimit);
+    // Generous for sanitizer builds; a solve that reserved per-iteration storage for
+    // INT_MAX iterations (17 GB) took seconds under ASan before the reserve was capped.
     CHECK(r.time_ms < 1000.0);
+    CHECK(r.history.capacity() < (std::size_t{1} << 20));
   }
   // The largest population the options accept is solved, not refused or crashed on.
   SolveOptions big;

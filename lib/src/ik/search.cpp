@@ -18,7 +18,9 @@ Search::Search(const IkProblem& problem, const SolveOptions& options)
       range_(upper_ - lower_),
       best_(problem.robot().straightConfiguration()),
       start_(std::chrono::steady_clock::now()) {
-  history_.reserve(static_cast<std::size_t>(options.iterations) + 1);
+  // Reserved up to a cap: iterations may be huge when a time limit or evaluation cap is what
+  // ends the search (INT_MAX would reserve 17 GB); past the cap the history grows per iteration.
+  history_.reserve(std::min<std::size_t>(static_cast<std::size_t>(options.iterations) + 1, std::size_t{1} << 16));
   batch_error_sq_.resize(options.population);
   ahead_q_.resize(lower_.size());
 }
