@@ -30,10 +30,12 @@ class Rng {
   double uniform(double lo, double hi) { return lo + (hi - lo) * uniform(); }
   // Two independent uniforms in [0, 1) with 32 random bits each, from one draw: half the
   // generator's cost where that resolution is plenty (PSO's r1, r2).
-  void uniformPair(double& a, double& b) {
-    const std::uint64_t x = next();
-    a = static_cast<double>(x >> 32) * 0x1.0p-32;
-    b = static_cast<double>(x & 0xffffffffULL) * 0x1.0p-32;
+  void uniformPair(double& a, double& b) { pairOf(next(), a, b); }
+  // The two uniforms of uniformPair from a draw of next() kept for later.
+  static void pairOf(std::uint64_t x, double& a, double& b) {
+    // Through int64 (the same values, below 2^32): x86 has no unsigned 64-bit conversion.
+    a = static_cast<double>(static_cast<std::int64_t>(x >> 32)) * 0x1.0p-32;
+    b = static_cast<double>(static_cast<std::int64_t>(x & 0xffffffffULL)) * 0x1.0p-32;
   }
   // Uniform integer in [0, n), 0 < n < 2^31 (Lemire's multiply-shift on 32 bits; bias < n / 2^32).
   int index(int n) { return static_cast<int>(((next() >> 32) * static_cast<std::uint64_t>(n)) >> 32); }

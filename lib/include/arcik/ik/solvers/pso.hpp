@@ -1,9 +1,11 @@
 #pragma once
 // Particle swarm optimisation: Kennedy & Eberhart 1995 (paper Eq. 9-10) with the inertia weight
-// of Shi & Eberhart 1998 and a velocity clamp. Synchronous updates (the global best changes
-// between iterations, not within one), so a whole swarm is evaluated in one batched FK call.
+// of Shi & Eberhart 1998 and a velocity clamp. Asynchronous updates by default (the global best
+// moves as soon as a particle improves it, as in pagmo's pso with the gbest topology), with the
+// FK of the swarm computed ahead in batches; `synchronous` gives the batch-per-iteration form.
 
 #include <Eigen/Core>
+#include <vector>
 
 #include "arcik/ik/solver.hpp"
 
@@ -15,6 +17,10 @@ struct PsoParams {
   double cognitive = 1.49618;   // c1, pull towards the particle's own best (Clerc & Kennedy 2002)
   double social = 1.49618;      // c2, pull towards the swarm's best
   double max_velocity = 0.2;    // |v_j| <= max_velocity * (ub_j - lb_j) (Eberhart & Shi 2000)
+  // false: asynchronous, the global best is updated after each particle (Kennedy & Eberhart
+  // 1995's loop, pagmo's gbest); true: every particle moves with the previous iteration's bests
+  // (smaller errors with the asynchronous form at the same budget, issue 5).
+  bool synchronous = false;
 
   void validate() const;
 };
@@ -36,8 +42,7 @@ class PsoSolver final : public Solver {
 namespace detail {
 
 // The swarm itself, so hybrids reuse it: the constructor initialises (population evaluations),
-// step() is one iteration (population evaluations). Synchronous: all particles move with the
-// bests of the previous iteration, then the swarm is evaluated as one batch.
+// step() is one iteration (population evaluations), asynchronous or synchronous as the params say.
 // Thread safety: not thread-safe; one object per solve call (scratch state).
 class Swarm {
  public:
@@ -52,11 +57,22 @@ class Swarm {
   Eigen::VectorXd personalBest(int i) const { return pbest_.col(i); }
 
  private:
+  void stepSynchronous();
+  void stepAsynchronous();
+  // The next velocities and positions (Eq. 9-10) of particles first..first+m-1 with the
+  // current global best, into vnext_ and xnext_; reads only their own state, their draws and
+  // the global best.
+  void move(int first, int m);
+
   Search& s_;
   const PsoParams& p_;
   Eigen::MatrixXd x_, v_, pbest_;
+  Eigen::MatrixXd xnext_, vnext_;
+  // One iteration's c1 r1 and c2 r2 (Eq. 9), one per particle and dimension, column-major.
+  std::vector<double> pulls_, social_pulls_;
   Eigen::VectorXd fx_, fpbest_, gbest_, vmax_;
   double fgbest_;
+  int window_;  // particles evaluated ahead at once (asynchronous form)
 };
 
 }  // namespace detail
