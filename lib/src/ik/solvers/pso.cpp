@@ -41,10 +41,6 @@ Swarm::Swarm(Search& s, const PsoParams& params) : s_(s), p_(params) {
   Eigen::Index g;
   fgbest_ = fpbest_.minCoeff(&g);
   gbest_ = pbest_.col(g);
-  pulls_.resize(static_cast<std::size_t>(n) * static_cast<std::size_t>(d));
-  social_pulls_.resize(pulls_.size());
-  xnext_.resize(d, n);
-  vnext_.resize(d, n);
   window_ = n;
 }
 
@@ -53,6 +49,13 @@ void Swarm::step() {
   // the particle loop (particle by particle, dimension by dimension), as the factors c1 r1 and
   // c2 r2 of Eq. 9 (r1, r2 per dimension as in Kennedy & Eberhart, 32 bits each).
   auto& rng = s_.rng();
+  if (pulls_.empty()) {
+    // Here, not in the constructor: the hybrid's solves mostly converge before a first step.
+    xnext_.resize(x_.rows(), x_.cols());
+    vnext_.resize(x_.rows(), x_.cols());
+    pulls_.resize(static_cast<std::size_t>(x_.size()));
+    social_pulls_.resize(pulls_.size());
+  }
   const double c1 = p_.cognitive, c2 = p_.social;
   for (std::size_t k = 0; k < pulls_.size(); ++k) {
     double r1, r2;
