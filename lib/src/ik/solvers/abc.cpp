@@ -46,7 +46,10 @@ void AbcSolver::search(detail::Search& s) const {
   };
   std::vector<Move> moves(static_cast<std::size_t>(sn));
   Eigen::MatrixXd cand(d, sn);
-  std::vector<char> kept(static_cast<std::size_t>(sn));
+  // Within a batch: which sources a kept candidate changed, and in which dimension (a kept
+  // candidate differs from its source in one dimension only).
+  std::vector<char> changed(static_cast<std::size_t>(sn));
+  std::vector<int> changed_dim(static_cast<std::size_t>(sn));
   auto draw = [&](int i) {
     const int j = rng.index(d);
     int k = rng.index(sn - 1);
@@ -64,32 +67,34 @@ void AbcSolver::search(detail::Search& s) const {
   auto visitAll = [&](int count) {
     for (int first = 0; first < count;) {
       const int n_ahead = std::min(window, count - first);
+      const double* lo = s.lower().data();
+      const double* hi = s.upper().data();
       for (int t = first; t < first + n_ahead; ++t) {
         const Move& m = moves[static_cast<std::size_t>(t)];
         const int i = m.source, j = m.j;
-        cand.col(t - first) = x.col(i);
-        cand(j, t - first) = std::clamp(x(j, i) + m.phi * (x(j, i) - x(j, m.partner)), s.lower()[j], s.upper()[j]);
+        const double* xi = x.data() + static_cast<std::ptrdiff_t>(i) * d;
+        double* c = cand.data() + static_cast<std::ptrdiff_t>(t - first) * d;
+        std::copy(xi, xi + d, c);
+        c[j] = std::clamp(xi[j] + m.phi * (xi[j] - x(j, m.partner)), lo[j], hi[j]);
       }
       s.evaluateAhead(cand.leftCols(n_ahead));
-      int t = first, kept_from = -1;  // kept_from: the first visit of this batch whose candidate was kept
+      std::fill(changed.begin(), changed.end(), 0);
+      int t = first;
       for (; t < first + n_ahead; ++t) {
         const Move& m = moves[static_cast<std::size_t>(t)];
-        bool stale = false;
-        for (int e = kept_from; e >= 0 && e < t && !stale; ++e) {
-          const Move& k = moves[static_cast<std::size_t>(e)];
-          stale = kept[static_cast<std::size_t>(e - first)] &&
-                  (k.source == m.source || (k.source == m.partner && k.j == m.j));
-        }
-        if (stale) break;
+        // Stale when a kept candidate of this batch changed this visit's source, or the
+        // partner's dimension j.
+        const auto src = static_cast<std::size_t>(m.source), partner = static_cast<std::size_t>(m.partner);
+        if (changed[src] || (changed[partner] && changed_dim[partner] == m.j)) break;
         const int i = m.source;
         const double f = s.accept(cand.col(t - first), t - first);
-        const bool better = f < fx[i];
-        kept[static_cast<std::size_t>(t - first)] = better;
-        if (better) {
-          x.col(i) = cand.col(t - first);
+        if (f < fx[i]) {
+          const double* c = cand.data() + static_cast<std::ptrdiff_t>(t - first) * d;
+          std::copy(c, c + d, x.data() + static_cast<std::ptrdiff_t>(i) * d);
           fx[i] = f;
           trials[i] = 0;
-          if (kept_from < 0) kept_from = t;
+          changed[src] = 1;
+          changed_dim[src] = m.j;
         } else {
           ++trials[i];
         }
