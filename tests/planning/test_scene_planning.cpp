@@ -3,6 +3,7 @@
 // segment is subdivided to 1/4 of the motion step and checked with a checker four times finer
 // (32 capsules per section), and for the confined scene against the analytic spheres with
 // densely sampled backbone points.
+#include <algorithm>
 #include <catch2/catch.hpp>
 #include <ompl/util/Console.h>
 
@@ -34,7 +35,12 @@ double fineClearance(const Scene& scene, const std::vector<Eigen::VectorXd>& wp,
 
 PlanResult planScene(const Scene& scene, const SceneSetup& setup, double* step) {
   ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
-  const MotionPlanner planner(setup.checker, scene.planning.options);
+  // The scene's limit is for a Release build; sanitizer builds on a loaded 2-core machine run
+  // 5-10x slower (cluttered.yaml once timed out at 10 s under ASan). The planner stops at its
+  // first solution, so a generous limit costs nothing when planning works.
+  PlannerOptions options = scene.planning.options;
+  options.time_limit_s = std::max(options.time_limit_s, 90.0);
+  const MotionPlanner planner(setup.checker, options);
   *step = planner.motionStepRad();
   IkProblem goal = setup.problem;
   goal.addTerm(std::make_shared<CollisionPenalty>(setup.checker));
