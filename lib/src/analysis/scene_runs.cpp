@@ -65,7 +65,7 @@ std::vector<SceneRun> runScene(const SceneSetup& setup, const SceneRunPlan& plan
     r.obstacle_clearance_mm = setup.obstacle_checker->clearance(r.result.ik.theta, scratch);
     out.push_back(std::move(r));
     if (progress) progress(i + 1, plan.runs);
-    if (plan.options.stop && plan.options.stop->load(std::memory_order_relaxed)) break;
+    if (stopRequested(plan.options.stop)) break;
   }
   return out;
 }

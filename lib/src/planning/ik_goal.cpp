@@ -81,7 +81,7 @@ void IkGoalRegion::setDeadline(std::chrono::steady_clock::time_point deadline) {
 bool IkGoalRegion::sampleMore() const {
   const auto& o = sampler_.options();
   while (attempts_ < o.max_attempts) {
-    if (o.solve.stop && o.solve.stop->load(std::memory_order_relaxed)) {
+    if (stopRequested(o.solve.stop)) {
       attempts_ = o.max_attempts;  // stop requested: as if the attempts were used up
       return false;
     }
@@ -160,7 +160,7 @@ bool LazyIkGoal::sampleNext(ompl::base::State* state) {
   const auto& o = sampler_->options();
   while (next_attempt_ < o.max_attempts) {
     if (static_cast<int>(getStateCount()) >= o.max_samples) return false;
-    if (o.solve.stop && o.solve.stop->load(std::memory_order_relaxed)) return false;
+    if (stopRequested(o.solve.stop)) return false;
     if (const auto q = sampler_->attempt(next_attempt_++)) {
       toState(*q, state);
       return true;  // GoalLazySamples adds it if it is at least min_separation from the others

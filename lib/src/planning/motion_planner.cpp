@@ -120,7 +120,7 @@ MotionPlanner::MotionPlanner(std::shared_ptr<const CollisionChecker> checker, Pl
   si_->setup();
 }
 
-bool MotionPlanner::stopRequested() const { return options_.stop && options_.stop->load(std::memory_order_relaxed); }
+bool MotionPlanner::stopRequested() const { return arcik::stopRequested(options_.stop); }
 
 bool MotionPlanner::isValid(const Eigen::VectorXd& q) const {
   return static_cast<const CollisionValidityChecker&>(*si_->getStateValidityChecker()).isValid(q);

@@ -85,7 +85,7 @@ class Search {
 
  private:
   enum class Stop { None, Evaluations, Time, Cancelled, Requested, Converged };
-  bool stopRequested() const { return options_.stop && options_.stop->load(std::memory_order_relaxed); }
+  bool stopRequested() const { return arcik::stopRequested(options_.stop); }
   bool budgetLeft();
   void noteCandidate(const Eigen::Ref<const Eigen::VectorXd>& q, double f, double position_error_sq);
   bool checkConverged();

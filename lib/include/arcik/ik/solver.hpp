@@ -47,6 +47,9 @@ struct SolveOptions {
   void validate(const Robot& robot) const;
 };
 
+// Whether a stop flag (SolveOptions::stop, PlannerOptions::stop) is set; nullptr never is.
+inline bool stopRequested(const std::atomic<bool>* stop) { return stop && stop->load(std::memory_order_relaxed); }
+
 enum class SolveStatus {
   Converged,        // the best configuration is within tolerance_mm and satisfies every term
   BudgetExhausted,  // iterations or evaluations used up without converging
