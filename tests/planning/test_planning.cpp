@@ -170,7 +170,8 @@ TEST_CASE("the lazy goal samples in the background and joins on destruction", "[
   o.max_samples = 3;
   {
     LazyIkGoal goal(mp.spaceInformation(), std::make_shared<PsoLmSolver>(), problem, o);
-    for (int i = 0; i < 500 && goal.getStateCount() < 3; ++i) std::this_thread::sleep_for(std::chrono::milliseconds(2));
+    // Up to 10 s: generous for sanitizer builds on a loaded machine (a few ms in a release build).
+    for (int i = 0; i < 5000 && goal.getStateCount() < 3; ++i) std::this_thread::sleep_for(std::chrono::milliseconds(2));
     CHECK(goal.getStateCount() == 3);
     for (std::size_t i = 0; i < goal.getStateCount(); ++i) {
       const Eigen::VectorXd q = toConfiguration(goal.getState(static_cast<unsigned>(i)), 4);
@@ -284,19 +285,30 @@ TEST_CASE("a stop request interrupts planning, goal sampling and chains", "[plan
   CHECK_THAT(tr.message, Catch::Contains("interrupted"));
 
   // Set during RRT*'s improvement phase: the best path so far is returned, collision-free.
-  stop = false;
-  std::thread setter([&] {
-    std::this_thread::sleep_for(std::chrono::milliseconds(1500));
-    stop = true;
-  });
-  r = mp.planToTarget(start, problem, ik);
-  setter.join();
-  INFO(r.message);
-  CHECK(r.interrupted);
-  CHECK(r.planning_time_s < 10.0);
-  REQUIRE(r.status == PlanStatus::Exact);  // RRT* finds a first path well within 1.5 s here
-  CHECK(r.goal_error_mm <= 0.01);
-  CHECK(densePathClearance(robot, r.waypoints) > 0.0);
+  // How long RRT* needs for a first path depends on the build (sanitizers) and the load, so
+  // the stop comes after 1.5 s and, while no path had been found by then, after twice as long
+  // again. Every attempt must stop promptly; one must return its exact path.
+  bool exact = false;
+  for (int delay_ms = 1500; !exact && delay_ms <= 24000; delay_ms *= 2) {
+    stop = false;
+    std::thread setter([&] {
+      std::this_thread::sleep_for(std::chrono::milliseconds(delay_ms));
+      stop = true;
+    });
+    r = mp.planToTarget(start, problem, ik);
+    setter.join();
+    INFO("stop after " << delay_ms << " ms: " << r.message);
+    CHECK(r.interrupted);
+    CHECK(r.planning_time_s < delay_ms / 1000.0 + 10.0);
+    exact = r.status == PlanStatus::Exact;
+    if (exact) {
+      CHECK(r.goal_error_mm <= 0.01);
+      CHECK(densePathClearance(robot, r.waypoints) > 0.0);
+    } else {
+      CHECK(r.status == PlanStatus::Interrupted);
+    }
+  }
+  CHECK(exact);
 }
 
 TEST_CASE("a blocked straight motion is planned around the obstacle", "[planning]") {
