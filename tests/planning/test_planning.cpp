@@ -190,7 +190,9 @@ TEST_CASE("planning to the confined goal gives a collision-free path", "[plannin
     DYNAMIC_SECTION(planner) {
       PlannerOptions po;
       po.planner = planner;
-      po.time_limit_s = 20.0;  // generous for sanitizer builds: every planner stops at its first solution
+      // Generous for sanitizer builds (RRT* needed 15-20 s under ASan here); every planner stops at
+      // its first solution, so the limit costs nothing when the machine is fast.
+      po.time_limit_s = 60.0;
       MotionPlanner mp(checker, po);
       IkProblem problem(robot, Eigen::Vector3d(40, 100, 180));
       problem.addTerm(std::make_shared<CollisionPenalty>(checker));

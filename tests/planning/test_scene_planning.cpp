@@ -35,11 +35,11 @@ double fineClearance(const Scene& scene, const std::vector<Eigen::VectorXd>& wp,
 
 PlanResult planScene(const Scene& scene, const SceneSetup& setup, double* step) {
   ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
-  // The scene's limit is for a Release build; sanitizer builds on a loaded 2-core machine run
-  // 5-10x slower (cluttered.yaml once timed out at 10 s under ASan). The planner stops at its
-  // first solution, so a generous limit costs nothing when planning works.
+  // The scene's limit is for a Release build; the ASan+UBSan Debug build runs about 30x slower
+  // (narrow_gap.yaml: 1.8 s in Release, 57 s under ASan beside another job). The planner stops
+  // at its first solution, so a generous limit costs nothing when planning works.
   PlannerOptions options = scene.planning.options;
-  options.time_limit_s = std::max(options.time_limit_s, 90.0);
+  options.time_limit_s = std::max(options.time_limit_s, 300.0);
   const MotionPlanner planner(setup.checker, options);
   *step = planner.motionStepRad();
   IkProblem goal = setup.problem;
@@ -82,7 +82,7 @@ TEST_CASE("the harder scenes' motions are collision-free", "[planning][scene][sl
       const SceneSetup setup = makeSceneSetup(scene);
       double step = 0;
       const PlanResult r = planScene(scene, setup, &step);
-      INFO(r.message);
+      INFO(r.message << " after " << r.planning_time_s << " s");
       REQUIRE(r.status == PlanStatus::Exact);
       CHECK(r.waypoints.front() == scene.start);
       CHECK(r.goal_error_mm <= scene.goal.tolerance);
