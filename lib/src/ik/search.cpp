@@ -29,7 +29,7 @@ double Search::elapsedMs() const {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start_).count();
 }
 
-bool Search::budgetLeft() {
+bool Search::budgetCheck() {
   if (stop_ != Stop::None) return false;
   if (options_.max_evaluations > 0 && evaluations_ >= options_.max_evaluations) {
     stop_ = Stop::Evaluations;
@@ -113,13 +113,9 @@ void Search::evaluateAhead(const Eigen::Ref<const Eigen::MatrixXd>& x) {
   if (!problem_.terms().empty()) ahead_tips_.leftCols(n) = ws_.tips.leftCols(n);
 }
 
-double Search::accept(const Eigen::Ref<const Eigen::VectorXd>& q, Eigen::Index column) {
-  if (!budgetLeft()) return std::numeric_limits<double>::infinity();
-  double f = ahead_f_[column];
-  if (!problem_.terms().empty()) {
-    ahead_q_ = q;
-    f += problem_.termsObjective(ahead_q_, ahead_tips_.col(column), ws_);
-  }
+double Search::acceptWithTerms(const Eigen::Ref<const Eigen::VectorXd>& q, Eigen::Index column) {
+  ahead_q_ = q;
+  const double f = ahead_f_[column] + problem_.termsObjective(ahead_q_, ahead_tips_.col(column), ws_);
   ++evaluations_;
   noteCandidate(q, f, ahead_error_sq_[column]);
   return f;
@@ -158,8 +154,7 @@ bool Search::converged() {
   return best_converged_ == 1;
 }
 
-void Search::noteCandidate(const Eigen::Ref<const Eigen::VectorXd>& q, double f, double e2) {
-  if (!(f < best_objective_)) return;
+void Search::noteBest(const Eigen::Ref<const Eigen::VectorXd>& q, double f, double e2) {
   best_objective_ = f;
   best_error_sq_ = e2;
   best_ = q;

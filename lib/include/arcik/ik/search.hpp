@@ -52,7 +52,16 @@ class Search {
   // changed them) cost one FK and leave no other trace, so the algorithm stays sequential in
   // everything but the cost of its FK. No allocation once a batch of this size has been seen.
   void evaluateAhead(const Eigen::Ref<const Eigen::MatrixXd>& x);
-  double accept(const Eigen::Ref<const Eigen::VectorXd>& q, Eigen::Index column);
+  // Inline: called once per evaluation by BA, ABC and PSO (a call and the full checks were
+  // about a tenth of PSO's time); the rare paths are out of line.
+  double accept(const Eigen::Ref<const Eigen::VectorXd>& q, Eigen::Index column) {
+    if (!budgetLeft()) return std::numeric_limits<double>::infinity();
+    if (!problem_.terms().empty()) return acceptWithTerms(q, column);
+    ++evaluations_;
+    const double f = ahead_f_[column];
+    if (f < best_objective_) noteBest(q, f, ahead_error_sq_[column]);
+    return f;
+  }
 
   // Uniform random point within the bounds.
   void randomPoint(Eigen::Ref<Eigen::VectorXd> out);
@@ -86,8 +95,20 @@ class Search {
  private:
   enum class Stop { None, Evaluations, Time, Cancelled, Requested, Converged };
   bool stopRequested() const { return arcik::stopRequested(options_.stop); }
-  bool budgetLeft();
-  void noteCandidate(const Eigen::Ref<const Eigen::VectorXd>& q, double f, double position_error_sq);
+  // Whether another evaluation may be made. The common case (no stop yet, under the cap, not
+  // an evaluation at which the clock and stop flag are read) inline; the rest in budgetCheck().
+  bool budgetLeft() {
+    if (stop_ == Stop::None && (evaluations_ & 15) != 0 &&
+        (options_.max_evaluations <= 0 || evaluations_ < options_.max_evaluations))
+      return true;
+    return budgetCheck();
+  }
+  bool budgetCheck();
+  double acceptWithTerms(const Eigen::Ref<const Eigen::VectorXd>& q, Eigen::Index column);
+  void noteCandidate(const Eigen::Ref<const Eigen::VectorXd>& q, double f, double position_error_sq) {
+    if (f < best_objective_) noteBest(q, f, position_error_sq);
+  }
+  void noteBest(const Eigen::Ref<const Eigen::VectorXd>& q, double f, double position_error_sq);
   bool checkConverged();
 
   const IkProblem& problem_;
