@@ -1,12 +1,16 @@
 #include <catch2/catch.hpp>
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <memory>
 #include <thread>
 #include <vector>
 
 #include "arcik/errors.hpp"
+#include "arcik/ik/closeness_term.hpp"
 #include "arcik/ik/problem.hpp"
+#include "arcik/ik/search.hpp"
 #include "arcik/ik/solvers/abc.hpp"
 #include "arcik/ik/solvers/aco.hpp"
 #include "arcik/kinematics/forward_kinematics.hpp"
@@ -34,6 +38,75 @@ class RecordingTerm final : public ResidualTerm {
  private:
   std::vector<Eigen::VectorXd>* seen_;
 };
+
+// Karaboga's ABC as AbcSolver documents it, one visit and one evaluate() at a time: the oracle
+// of the solver, which computes the FK of a phase's visits ahead in one batch.
+SolveResult sequentialAbc(const IkProblem& problem, const SolveOptions& o, const AbcParams& p) {
+  detail::Search s(problem, o);
+  const int d = s.dim(), sn = std::max(2, s.populationSize() / 2);
+  const long long limit = p.limit > 0 ? p.limit : static_cast<long long>(sn) * d;
+  auto& rng = s.rng();
+  Eigen::MatrixXd x;
+  Eigen::VectorXd fx, v(d), cumulative(sn);
+  s.initPopulation(x, fx, sn);
+  Eigen::VectorXi trials = Eigen::VectorXi::Zero(sn);
+  auto visit = [&](int i) {
+    const int j = rng.index(d);
+    int k = rng.index(sn - 1);
+    if (k >= i) ++k;
+    const double phi = rng.uniform(-1.0, 1.0);
+    v = x.col(i);
+    v[j] = std::clamp(x(j, i) + phi * (x(j, i) - x(j, k)), s.lower()[j], s.upper()[j]);
+    const double f = s.evaluate(v);
+    if (f < fx[i]) {
+      x.col(i) = v;
+      fx[i] = f;
+      trials[i] = 0;
+    } else {
+      ++trials[i];
+    }
+  };
+  while (s.nextIteration()) {
+    for (int i = 0; i < sn; ++i) visit(i);
+    double total = 0.0;
+    for (int i = 0; i < sn; ++i) {
+      total += fx[i] >= 0.0 ? 1.0 / (1.0 + fx[i]) : 1.0 + std::abs(fx[i]);
+      cumulative[i] = total;
+    }
+    for (int t = 0; t < sn; ++t) {
+      int i = 0;
+      if (total > 0.0) {
+        const double r = rng.uniform() * total;
+        while (i < sn - 1 && cumulative[i] <= r) ++i;
+      } else {
+        i = rng.index(sn);
+      }
+      visit(i);
+    }
+    Eigen::Index worn;
+    if (trials.maxCoeff(&worn) >= limit) {
+      s.randomPoint(v);
+      x.col(worn) = v;
+      fx[worn] = s.evaluate(v);
+      trials[worn] = 0;
+    }
+  }
+  return s.finish("abc");
+}
+
+void checkSameResult(const SolveResult& a, const SolveResult& b) {
+  INFO(a.report() << "\n" << b.report());
+  CHECK(a.evaluations == b.evaluations);
+  CHECK(a.iterations == b.iterations);
+  CHECK(a.status == b.status);
+  // Bit-identical where the batched and the single FK are (without FMA contraction).
+#if !defined(__FMA__)
+  CHECK(a.theta == b.theta);
+  CHECK(a.history == b.history);
+#else
+  CHECK(a.history.front() == b.history.front());
+#endif
+}
 
 bool withinBounds(const Robot& robot, const Eigen::VectorXd& q) {
   return q.size() == robot.numVariables() && (q.array() >= robot.lowerBounds().array()).all() &&
@@ -272,3 +345,37 @@ TEST_CASE("aco on an unreachable target", "[solver][aco]") { checkUnreachable(Ac
 TEST_CASE("aco respects the evaluation cap", "[solver][aco]") { checkEvaluationCap(AcoSolver()); }
 TEST_CASE("aco can be cancelled", "[solver][aco]") { checkCancel(AcoSolver()); }
 TEST_CASE("aco solves concurrently with one solver object", "[solver][aco]") { checkThreads(AcoSolver()); }
+
+TEST_CASE("ABC equals Karaboga's sequential loop bit for bit", "[solver][abc]") {
+  const Robot robot = dcmSCdcr();
+  const AbcSolver solver;
+  for (std::uint64_t seed : {1, 2, 3, 17, 123456789}) {
+    SolveOptions o;
+    o.seed = seed;
+    const IkProblem problem(robot, kPaperTarget);
+    checkSameResult(solver.solve(problem, o), sequentialAbc(problem, o, solver.params()));
+  }
+  SECTION("odd colony, small limit (scouts), evaluation cap inside a phase, early stop") {
+    AbcParams p;
+    p.limit = 3;
+    SolveOptions o;
+    o.population = 37;
+    o.iterations = 60;
+    o.max_evaluations = 18 * 2 * 25 + 7;
+    const IkProblem problem(robot, Eigen::Vector3d(-40, 25, 250));
+    checkSameResult(AbcSolver(p).solve(problem, o), sequentialAbc(problem, o, p));
+    o.max_evaluations = 0;
+    o.stop_at_tolerance = true;
+    o.tolerance_mm = 0.5;
+    checkSameResult(AbcSolver(p).solve(problem, o), sequentialAbc(problem, o, p));
+  }
+  SECTION("with an extra term (evaluated on acceptance)") {
+    IkProblem problem(robot, kPaperTarget);
+    problem.addTerm(std::make_shared<ClosenessTerm>(robot.straightConfiguration(), 0.3));
+    for (std::uint64_t seed : {4, 5}) {
+      SolveOptions o;
+      o.seed = seed;
+      checkSameResult(solver.solve(problem, o), sequentialAbc(problem, o, solver.params()));
+    }
+  }
+}

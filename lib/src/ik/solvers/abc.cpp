@@ -46,10 +46,6 @@ void AbcSolver::search(detail::Search& s) const {
   };
   std::vector<Move> moves(static_cast<std::size_t>(sn));
   Eigen::MatrixXd cand(d, sn);
-  // Within a batch: which sources a kept candidate changed, and in which dimension (a kept
-  // candidate differs from its source in one dimension only).
-  std::vector<char> changed(static_cast<std::size_t>(sn));
-  std::vector<int> changed_dim(static_cast<std::size_t>(sn));
   auto draw = [&](int i) {
     const int j = rng.index(d);
     int k = rng.index(sn - 1);
@@ -58,49 +54,49 @@ void AbcSolver::search(detail::Search& s) const {
   };
   // The random draws of a phase do not depend on the outcomes of its visits, so they are made
   // first; the visits then run in order. A visit reads x(., source) and x(j, partner) and, when
-  // its candidate is kept, writes x(j, source): the candidates of the next `window` visits are
-  // built from the current sources and evaluated ahead in one batch (Search::evaluateAhead),
-  // then accepted in order until one reads what a kept candidate of the batch changed; from
-  // there they are rebuilt. The result is the sequential visits' (up to the FK's rounding); only
-  // the FK's cost changes. The window grows while batches hold and shrinks when they break.
-  int window = sn;
+  // its candidate is kept, writes x(j, source). All candidates of a phase are built from the
+  // sources as they are before it and their FK computed ahead in one batch
+  // (Search::evaluateAhead); a visit whose inputs a kept candidate of the phase has changed
+  // since is rebuilt from the current sources and evaluated on its own (Search::evaluate). The
+  // result is the sequential visits' bit for bit (the batched FK gives tipPosition's bits);
+  // only the FK's cost changes.
+  std::vector<char> changed(static_cast<std::size_t>(sn) * static_cast<std::size_t>(d));  // (source, dim)
+  std::vector<char> source_changed(static_cast<std::size_t>(sn));
+  const double* lo = s.lower().data();
+  const double* hi = s.upper().data();
+  auto build = [&](const Move& m, double* c) {
+    const double* xi = x.data() + static_cast<std::ptrdiff_t>(m.source) * d;
+    std::copy(xi, xi + d, c);
+    c[m.j] = std::clamp(xi[m.j] + m.phi * (xi[m.j] - x(m.j, m.partner)), lo[m.j], hi[m.j]);
+  };
   auto visitAll = [&](int count) {
-    for (int first = 0; first < count;) {
-      const int n_ahead = std::min(window, count - first);
-      const double* lo = s.lower().data();
-      const double* hi = s.upper().data();
-      for (int t = first; t < first + n_ahead; ++t) {
-        const Move& m = moves[static_cast<std::size_t>(t)];
-        const int i = m.source, j = m.j;
-        const double* xi = x.data() + static_cast<std::ptrdiff_t>(i) * d;
-        double* c = cand.data() + static_cast<std::ptrdiff_t>(t - first) * d;
-        std::copy(xi, xi + d, c);
-        c[j] = std::clamp(xi[j] + m.phi * (xi[j] - x(j, m.partner)), lo[j], hi[j]);
+    for (int t = 0; t < count; ++t) build(moves[static_cast<std::size_t>(t)], cand.data() + static_cast<std::ptrdiff_t>(t) * d);
+    s.evaluateAhead(cand.leftCols(count));
+    std::fill(changed.begin(), changed.end(), 0);
+    std::fill(source_changed.begin(), source_changed.end(), 0);
+    for (int t = 0; t < count; ++t) {
+      const Move& m = moves[static_cast<std::size_t>(t)];
+      const int i = m.source;
+      double* c = cand.data() + static_cast<std::ptrdiff_t>(t) * d;
+      const bool stale = source_changed[static_cast<std::size_t>(i)] ||
+                         changed[static_cast<std::size_t>(m.partner) * static_cast<std::size_t>(d) + static_cast<std::size_t>(m.j)];
+      double f;
+      if (stale) {
+        build(m, v.data());
+        std::copy(v.data(), v.data() + d, c);
+        f = s.evaluate(v);
+      } else {
+        f = s.accept(cand.col(t), t);
       }
-      s.evaluateAhead(cand.leftCols(n_ahead));
-      std::fill(changed.begin(), changed.end(), 0);
-      int t = first;
-      for (; t < first + n_ahead; ++t) {
-        const Move& m = moves[static_cast<std::size_t>(t)];
-        // Stale when a kept candidate of this batch changed this visit's source, or the
-        // partner's dimension j.
-        const auto src = static_cast<std::size_t>(m.source), partner = static_cast<std::size_t>(m.partner);
-        if (changed[src] || (changed[partner] && changed_dim[partner] == m.j)) break;
-        const int i = m.source;
-        const double f = s.accept(cand.col(t - first), t - first);
-        if (f < fx[i]) {
-          const double* c = cand.data() + static_cast<std::ptrdiff_t>(t - first) * d;
-          std::copy(c, c + d, x.data() + static_cast<std::ptrdiff_t>(i) * d);
-          fx[i] = f;
-          trials[i] = 0;
-          changed[src] = 1;
-          changed_dim[src] = m.j;
-        } else {
-          ++trials[i];
-        }
+      if (f < fx[i]) {
+        std::copy(c, c + d, x.data() + static_cast<std::ptrdiff_t>(i) * d);
+        fx[i] = f;
+        trials[i] = 0;
+        source_changed[static_cast<std::size_t>(i)] = 1;
+        changed[static_cast<std::size_t>(i) * static_cast<std::size_t>(d) + static_cast<std::size_t>(m.j)] = 1;
+      } else {
+        ++trials[i];
       }
-      window = t < first + n_ahead ? std::max(1, window / 2) : std::min(sn, 2 * window);
-      first = t;
     }
   };
 
@@ -120,8 +116,10 @@ void AbcSolver::search(detail::Search& s) const {
     for (int t = 0; t < sn; ++t) {
       int i = 0;
       if (total > 0.0) {
+        // The first i with cumulative[i] > r (or the last): cumulative is nondecreasing, so
+        // that is the number of earlier entries <= r, counted without a branch per entry.
         const double r = rng.uniform() * total;
-        while (i < sn - 1 && cumulative[i] <= r) ++i;
+        for (int k = 0; k < sn - 1; ++k) i += cumulative[k] <= r ? 1 : 0;
       } else {
         i = rng.index(sn);  // only when every source is +inf (budget spent before any evaluation)
       }
