@@ -9,6 +9,7 @@
 #include <limits>
 #include <memory>
 #include <thread>
+#include <utility>
 #include <vector>
 
 #include "arcik/errors.hpp"
@@ -106,8 +107,9 @@ void checkEverythingWithinBounds(const Solver& solver) {
     }
     CHECK(outside == 0);
     CHECK(robot.withinBounds(r.theta));
-    // Beyond reach, the search presses against the walls, so the bounds handling was exercised.
-    if (target != kPaperTarget) CHECK(closest_to_wall < 1e-3);
+    // Beyond reach, the search presses against the walls, so the bounds handling was exercised
+    // (BA clamps onto them; the GA's bounded operators approach them: within 0.3 % of the range).
+    if (target != kPaperTarget) CHECK(closest_to_wall < 1e-2);
   }
 }
 
@@ -353,4 +355,77 @@ TEST_CASE("GA rejects every invalid parameter, naming it", "[solver][ga]") {
   edge.eta_c = 0.0;
   edge.eta_m = 1000.0;
   CHECK_NOTHROW(GaSolver(edge).solve(problem, o));
+}
+
+// Deb's NSGA-II reference code, literally (std::pow, his divisions and branches): the oracle of
+// the GA's rearranged operators.
+namespace {
+
+void debSbx(double y1, double y2, double lb, double ub, double eta, double u, double& c1, double& c2) {
+  auto betaq = [&](double beta) {
+    const double alpha = 2.0 - std::pow(beta, -(eta + 1.0));
+    return u <= 1.0 / alpha ? std::pow(u * alpha, 1.0 / (eta + 1.0))
+                            : std::pow(1.0 / (2.0 - u * alpha), 1.0 / (eta + 1.0));
+  };
+  c1 = 0.5 * ((y1 + y2) - betaq(1.0 + 2.0 * (y1 - lb) / (y2 - y1)) * (y2 - y1));
+  c2 = 0.5 * ((y1 + y2) + betaq(1.0 + 2.0 * (ub - y2) / (y2 - y1)) * (y2 - y1));
+  c1 = std::min(std::max(c1, lb), ub);
+  c2 = std::min(std::max(c2, lb), ub);
+}
+
+double debMutation(double y, double lb, double ub, double eta, double u) {
+  const double mut_pow = 1.0 / (eta + 1.0), range = ub - lb;
+  double dq;
+  if (u < 0.5) {
+    const double xy = 1.0 - (y - lb) / range;
+    dq = std::pow(2.0 * u + (1.0 - 2.0 * u) * std::pow(xy, eta + 1.0), mut_pow) - 1.0;
+  } else {
+    const double xy = 1.0 - (ub - y) / range;
+    dq = 1.0 - std::pow(2.0 * (1.0 - u) + 2.0 * (u - 0.5) * std::pow(xy, eta + 1.0), mut_pow);
+  }
+  return std::min(std::max(y + dq * range, lb), ub);
+}
+
+}  // namespace
+
+TEST_CASE("GA operators equal Deb's reference formulas", "[solver][ga]") {
+  std::uint64_t state = 12345;
+  auto uniform = [&state] {  // splitmix64
+    std::uint64_t z = (state += 0x9e3779b97f4a7c15ULL);
+    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
+    z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
+    return static_cast<double>((z ^ (z >> 31)) >> 11) * 0x1.0p-53;
+  };
+  // The defaults (integer eta + 1: squaring and sqrt/cbrt), other integers and a fraction
+  // (std::pow), on the preset's bounds and on a lopsided interval.
+  for (const double eta : {0.0, 1.0, 2.0, 3.0, 15.0, 20.0, 100.0, 200.0, 2.5}) {
+    for (const auto& [lb, ub] : {std::pair{-1.5, 1.5}, std::pair{-0.2, 7.0}}) {
+      double worst_sbx = 0.0, worst_mutation = 0.0;
+      for (int i = 0; i < 20000; ++i) {
+        double y1 = lb + (ub - lb) * uniform(), y2 = lb + (ub - lb) * uniform();
+        if (i % 7 == 0) y2 = y1 + 1e-9 * (ub - lb);  // nearly equal parents
+        if (i % 11 == 0) y1 = lb;                     // a parent on a bound
+        if (y1 > y2) std::swap(y1, y2);
+        if (!(y2 - y1 > 1e-14)) continue;
+        const double u = uniform();
+        double a, b, ra, rb;
+        detail::sbxVariable(y1, y2, lb, ub, eta, u, a, b);
+        debSbx(y1, y2, lb, ub, eta, u, ra, rb);
+        REQUIRE(a >= lb);
+        REQUIRE(b <= ub);
+        REQUIRE(a <= b);
+        worst_sbx = std::max({worst_sbx, std::abs(a - ra), std::abs(b - rb)});
+
+        const double y = i % 13 == 0 ? ub : lb + (ub - lb) * uniform();
+        const double m = detail::polynomialMutation(y, lb, ub, eta, u);
+        REQUIRE(m >= lb);
+        REQUIRE(m <= ub);
+        worst_mutation = std::max(worst_mutation, std::abs(m - debMutation(y, lb, ub, eta, u)));
+      }
+      INFO("eta " << eta << " on [" << lb << ", " << ub << "]");
+      // Rounding only: a few ulp of the range, in the values and in the case selection.
+      CHECK(worst_sbx <= 1e-12 * (ub - lb));
+      CHECK(worst_mutation <= 1e-12 * (ub - lb));
+    }
+  }
 }

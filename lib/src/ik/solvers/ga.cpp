@@ -62,34 +62,60 @@ class EtaPower {
 
 // SBX on one variable, bounded (Deb & Agrawal 1995; the bounded spread factors of Deb's NSGA-II
 // code): children c1 <= c2 around parents y1 < y2 whose spread distribution is cut at the bounds.
+// Deb's code, per child: beta = 1 + 2 (y1 - lb) / dy, alpha = 2 - beta^-(eta + 1), and
+// betaq = (u alpha)^(1 / (eta + 1)) when u <= 1 / alpha, else (1 / (2 - u alpha))^(1 / (eta + 1)).
+// The same values with two divisions per child instead of four (beta^-1 = dy / (dy + 2 (y1 - lb)),
+// u <= 1 / alpha as u alpha <= 1 since alpha >= 1) and the case as a select, not a branch: u is
+// random, so the branch was mispredicted about as often as taken (issue 5). Equal to Deb's
+// expressions to rounding (tested against them).
+inline double sbxSpread(double inv_beta, double u, const EtaPower& eta) {
+  const double alpha = 2.0 - eta.power(inv_beta);
+  const double ua = u * alpha;
+  const double arg = ua <= 1.0 ? ua : 1.0 / (2.0 - ua);
+  return eta.root(arg);
+}
+
 void sbxVariable(double y1, double y2, double lb, double ub, const EtaPower& eta, double u, double& c1, double& c2) {
-  auto betaq = [&](double beta) {
-    const double alpha = 2.0 - 1.0 / eta.power(beta);  // 2 - beta^-(eta + 1)
-    return u <= 1.0 / alpha ? eta.root(u * alpha) : eta.root(1.0 / (2.0 - u * alpha));
-  };
   const double dy = y2 - y1;
-  c1 = 0.5 * ((y1 + y2) - betaq(1.0 + 2.0 * (y1 - lb) / dy) * dy);
-  c2 = 0.5 * ((y1 + y2) + betaq(1.0 + 2.0 * (ub - y2) / dy) * dy);
+  const double b1 = sbxSpread(dy / (dy + 2.0 * (y1 - lb)), u, eta);
+  const double b2 = sbxSpread(dy / (dy + 2.0 * (ub - y2)), u, eta);
+  c1 = 0.5 * ((y1 + y2) - b1 * dy);
+  c2 = 0.5 * ((y1 + y2) + b2 * dy);
   // The bounded form keeps both in [lb, ub] up to rounding.
   c1 = std::clamp(c1, lb, ub);
   c2 = std::clamp(c2, lb, ub);
 }
 
-// Polynomial mutation of one variable, bounded (Deb & Goyal 1996; Deb's NSGA-II code).
-double polynomialMutation(double y, double lb, double ub, const EtaPower& eta, double u) {
-  const double range = ub - lb;
-  double dq;
-  if (u < 0.5) {
-    const double xy = 1.0 - (y - lb) / range;
-    dq = eta.root(2.0 * u + (1.0 - 2.0 * u) * eta.power(xy)) - 1.0;
-  } else {
-    const double xy = 1.0 - (ub - y) / range;
-    dq = 1.0 - eta.root(2.0 * (1.0 - u) + 2.0 * (u - 0.5) * eta.power(xy));
-  }
-  return std::clamp(y + dq * range, lb, ub);
+// Polynomial mutation of one variable, bounded (Deb & Goyal 1996; Deb's NSGA-II code):
+//   u < 0.5:  dq = (2u + (1 - 2u) (1 - (y - lb) / range)^(eta + 1))^(1 / (eta + 1)) - 1
+//   else:     dq = 1 - (2(1 - u) + 2(u - 0.5) (1 - (ub - y) / range)^(eta + 1))^(1 / (eta + 1))
+// Both cases have the same shape, so they are one computation on selected operands (u is
+// random: a branch on it was mispredicted half the time), with 1 / range given.
+double polynomialMutation(double y, double lb, double ub, double inv_range, const EtaPower& eta, double u) {
+  const bool low = u < 0.5;
+  const double xy = 1.0 - (low ? y - lb : ub - y) * inv_range;
+  const double a = low ? 2.0 * u : 2.0 * (1.0 - u);
+  const double b = low ? 1.0 - 2.0 * u : 2.0 * (u - 0.5);
+  const double r = eta.root(a + b * eta.power(xy));
+  const double dq = low ? r - 1.0 : 1.0 - r;
+  return std::clamp(y + dq * (ub - lb), lb, ub);
 }
 
 }  // namespace
+
+namespace detail {
+
+// Exposed for the tests (the reference formulas as oracle).
+void sbxVariable(double y1, double y2, double lb, double ub, double eta_c, double u, double& c1, double& c2) {
+  const EtaPower eta(eta_c);
+  sbxVariable(y1, y2, lb, ub, eta, u, c1, c2);
+}
+
+double polynomialMutation(double y, double lb, double ub, double eta_m, double u) {
+  return polynomialMutation(y, lb, ub, 1.0 / (ub - lb), EtaPower(eta_m), u);
+}
+
+}  // namespace detail
 
 void GaSolver::search(detail::Search& s) const {
   const int n = s.populationSize(), d = s.dim();
@@ -117,10 +143,15 @@ void GaSolver::search(detail::Search& s) const {
       if (fit[pool[i]] < fit[winner]) winner = pool[i];
     return winner;
   };
+  const Eigen::VectorXd inv_range = s.range().cwiseInverse();
   auto mutate = [&](Eigen::VectorXd& c) {
     for (int j = 0; j < d; ++j)
-      if (rng.uniform() < pm && ub[j] > lb[j]) c[j] = polynomialMutation(c[j], lb[j], ub[j], eta_m, rng.uniform());
+      if (rng.uniform() < pm && ub[j] > lb[j])
+        c[j] = polynomialMutation(c[j], lb[j], ub[j], inv_range[j], eta_m, rng.uniform());
   };
+  // With the default probability 1 every variable is crossed: no draw is spent deciding it.
+  const double px = params_.sbx_variable_probability;
+  const bool every_variable = px >= 1.0;
 
   while (s.nextIteration()) {
     // Elitism: the best survive unchanged; ties broken by index so the order is deterministic.
@@ -138,13 +169,14 @@ void GaSolver::search(detail::Search& s) const {
       if (rng.uniform() < params_.crossover_probability) {
         for (int j = 0; j < d; ++j) {
           // Equal genes cannot spread (Deb's code skips them).
-          if (rng.uniform() >= params_.sbx_variable_probability || std::abs(c1[j] - c2[j]) <= 1e-14) continue;
-          double y1 = c1[j], y2 = c2[j], a, b;
-          if (y1 > y2) std::swap(y1, y2);
+          if ((!every_variable && rng.uniform() >= px) || std::abs(c1[j] - c2[j]) <= 1e-14) continue;
+          const double y1 = std::min(c1[j], c2[j]), y2 = std::max(c1[j], c2[j]);
+          double a, b;
           sbxVariable(y1, y2, lb[j], ub[j], eta_c, rng.uniform(), a, b);
-          if (rng.uniform() < 0.5) std::swap(a, b);
-          c1[j] = a;
-          c2[j] = b;
+          // Which child gets which value: a fair coin, as a select (a branch on it mispredicts).
+          const bool flip = rng.uniform() < 0.5;
+          c1[j] = flip ? b : a;
+          c2[j] = flip ? a : b;
         }
       }
       mutate(c1);

@@ -13,12 +13,16 @@ namespace arcik {
 // The defaults are tuned on the paper's target [60, 60, 270] with its 20 x 80 budget, over 1000
 // seeds: with NSGA-II's textbook values (binary tournament, pc 0.9, eta_c 15, p_m 1/D, eta_m 20,
 // SBX on half the variables) the GA stalls around 1 mm and 64% of seeds end above 0.5 mm; the
-// stronger selection, wide SBX and frequent fine mutation below bring that to 1.6%.
+// stronger selection, wide SBX and frequent fine mutation below bring that to about 1%. The
+// tournament size was chosen from a sweep of 4-8 x elites 1-3 x eta_m 200/300 x p_m 0.5/0.75
+// (1000 seeds each) and checked on 300 random reachable targets: 6 lowers the median, p90 and
+// p99 errors alike (paper target: 0.084, 0.22, 1.0 mm against 0.11, 0.24, 2.1 mm with 4;
+// random targets: median 0.089 against 0.13 mm, p90 0.49 against 0.73 mm).
 // Thread safety: a value type; distinct objects may be used concurrently, one object not.
 struct GaParams {
   // Individuals per tournament, drawn without replacement (Goldberg & Deb 1991; pagmo2 sga
-  // param_s). 2 is the binary tournament; 4 converges faster on the IK valley.
-  int tournament_size = 4;
+  // param_s). 2 is the binary tournament; 6 converges faster on the IK valley.
+  int tournament_size = 6;
   // Probability that a selected pair is crossed at all (Deb & Agrawal 1995; pagmo2 sga: 0.9).
   double crossover_probability = 1.0;
   // Probability that SBX touches each variable of a crossed pair. Deb's NSGA-II code and
@@ -55,4 +59,13 @@ class GaSolver final : public Solver {
   GaParams params_;
 };
 
+namespace detail {
+
+// The GA's bounded operators on one variable, exposed for tests (the solver inlines its own
+// copies): SBX children c1 <= c2 of parents y1 < y2 (y2 - y1 > 0) in [lb, ub] for the uniform
+// u, and the polynomial mutation of y in [lb, ub] (lb < ub) for the uniform u.
+void sbxVariable(double y1, double y2, double lb, double ub, double eta_c, double u, double& c1, double& c2);
+double polynomialMutation(double y, double lb, double ub, double eta_m, double u);
+
+}  // namespace detail
 }  // namespace arcik
