@@ -66,7 +66,7 @@ void AbcSolver::search(detail::Search& s) const {
   const double* hi = s.upper().data();
   auto build = [&](const Move& m, double* c) {
     const double* xi = x.data() + static_cast<std::ptrdiff_t>(m.source) * d;
-    std::copy(xi, xi + d, c);
+    for (int q = 0; q < d; ++q) c[q] = xi[q];  // d is small: no call to memmove
     c[m.j] = std::clamp(xi[m.j] + m.phi * (xi[m.j] - x(m.j, m.partner)), lo[m.j], hi[m.j]);
   };
   auto visitAll = [&](int count) {
@@ -83,13 +83,13 @@ void AbcSolver::search(detail::Search& s) const {
       double f;
       if (stale) {
         build(m, v.data());
-        std::copy(v.data(), v.data() + d, c);
+        c[m.j] = v[m.j];
         f = s.evaluate(v);
       } else {
         f = s.accept(cand.col(t), t);
       }
       if (f < fx[i]) {
-        std::copy(c, c + d, x.data() + static_cast<std::ptrdiff_t>(i) * d);
+        x(m.j, i) = c[m.j];  // the candidate is the current source but in dimension j
         fx[i] = f;
         trials[i] = 0;
         source_changed[static_cast<std::size_t>(i)] = 1;
