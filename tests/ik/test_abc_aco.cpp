@@ -51,8 +51,8 @@ SolveResult sequentialAbc(const IkProblem& problem, const SolveOptions& o, const
   s.initPopulation(x, fx, sn);
   Eigen::VectorXi trials = Eigen::VectorXi::Zero(sn);
   auto visit = [&](int i) {
-    const int j = rng.index(d);
-    int k = rng.index(sn - 1);
+    int j, k;
+    rng.indexPair(d, sn - 1, j, k);
     if (k >= i) ++k;
     const double phi = rng.uniform(-1.0, 1.0);
     v = x.col(i);

@@ -39,6 +39,13 @@ class Rng {
   }
   // Uniform integer in [0, n), 0 < n < 2^31 (Lemire's multiply-shift on 32 bits; bias < n / 2^32).
   int index(int n) { return static_cast<int>(((next() >> 32) * static_cast<std::uint64_t>(n)) >> 32); }
+  // Two uniform integers in [0, n) and [0, m) from one draw (its high and low 32 bits, each
+  // mapped as index() maps the high ones): half the generator's cost for ABC's pairs of choices.
+  void indexPair(int n, int m, int& a, int& b) {
+    const std::uint64_t x = next();
+    a = static_cast<int>(((x >> 32) * static_cast<std::uint64_t>(n)) >> 32);
+    b = static_cast<int>(((x & 0xffffffffULL) * static_cast<std::uint64_t>(m)) >> 32);
+  }
   // Standard normal (Marsaglia polar method).
   double normal() {
     if (has_spare_) {

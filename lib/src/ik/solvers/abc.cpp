@@ -47,8 +47,8 @@ void AbcSolver::search(detail::Search& s) const {
   std::vector<Move> moves(static_cast<std::size_t>(sn));
   Eigen::MatrixXd cand(d, sn);
   auto draw = [&](int i) {
-    const int j = rng.index(d);
-    int k = rng.index(sn - 1);
+    int j, k;
+    rng.indexPair(d, sn - 1, j, k);
     if (k >= i) ++k;  // uniform over the other sources
     return Move{i, j, k, rng.uniform(-1.0, 1.0)};
   };
