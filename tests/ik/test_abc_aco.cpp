@@ -15,6 +15,7 @@
 #include "arcik/ik/solvers/aco.hpp"
 #include "arcik/kinematics/forward_kinematics.hpp"
 #include "arcik/model/presets.hpp"
+#include "support/solver_checks.hpp"
 
 using namespace arcik;
 
@@ -94,19 +95,6 @@ SolveResult sequentialAbc(const IkProblem& problem, const SolveOptions& o, const
   return s.finish("abc");
 }
 
-void checkSameResult(const SolveResult& a, const SolveResult& b) {
-  INFO(a.report() << "\n" << b.report());
-  CHECK(a.evaluations == b.evaluations);
-  CHECK(a.iterations == b.iterations);
-  CHECK(a.status == b.status);
-  // Bit-identical where the batched and the single FK are (without FMA contraction).
-#if !defined(__FMA__)
-  CHECK(a.theta == b.theta);
-  CHECK(a.history == b.history);
-#else
-  CHECK(a.history.front() == b.history.front());
-#endif
-}
 
 bool withinBounds(const Robot& robot, const Eigen::VectorXd& q) {
   return q.size() == robot.numVariables() && (q.array() >= robot.lowerBounds().array()).all() &&
@@ -353,7 +341,7 @@ TEST_CASE("ABC equals Karaboga's sequential loop bit for bit", "[solver][abc]") 
     SolveOptions o;
     o.seed = seed;
     const IkProblem problem(robot, kPaperTarget);
-    checkSameResult(solver.solve(problem, o), sequentialAbc(problem, o, solver.params()));
+    testing::checkSameSolve(solver.solve(problem, o), sequentialAbc(problem, o, solver.params()));
   }
   SECTION("odd colony, small limit (scouts), evaluation cap inside a phase, early stop") {
     AbcParams p;
@@ -363,11 +351,11 @@ TEST_CASE("ABC equals Karaboga's sequential loop bit for bit", "[solver][abc]") 
     o.iterations = 60;
     o.max_evaluations = 18 * 2 * 25 + 7;
     const IkProblem problem(robot, Eigen::Vector3d(-40, 25, 250));
-    checkSameResult(AbcSolver(p).solve(problem, o), sequentialAbc(problem, o, p));
+    testing::checkSameSolve(AbcSolver(p).solve(problem, o), sequentialAbc(problem, o, p));
     o.max_evaluations = 0;
     o.stop_at_tolerance = true;
     o.tolerance_mm = 0.5;
-    checkSameResult(AbcSolver(p).solve(problem, o), sequentialAbc(problem, o, p));
+    testing::checkSameSolve(AbcSolver(p).solve(problem, o), sequentialAbc(problem, o, p));
   }
   SECTION("with an extra term (evaluated on acceptance)") {
     IkProblem problem(robot, kPaperTarget);
@@ -375,7 +363,7 @@ TEST_CASE("ABC equals Karaboga's sequential loop bit for bit", "[solver][abc]") 
     for (std::uint64_t seed : {4, 5}) {
       SolveOptions o;
       o.seed = seed;
-      checkSameResult(solver.solve(problem, o), sequentialAbc(problem, o, solver.params()));
+      testing::checkSameSolve(solver.solve(problem, o), sequentialAbc(problem, o, solver.params()));
     }
   }
 }

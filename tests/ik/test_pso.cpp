@@ -10,6 +10,7 @@
 #include "arcik/ik/search.hpp"
 #include "arcik/ik/solvers/pso.hpp"
 #include "arcik/model/presets.hpp"
+#include "support/solver_checks.hpp"
 
 using namespace arcik;
 
@@ -69,21 +70,6 @@ SolveResult sequentialPso(const IkProblem& problem, const SolveOptions& o, const
   return s.finish("pso");
 }
 
-void checkSame(const SolveResult& a, const SolveResult& b) {
-  INFO(a.report() << "\n" << b.report());
-  CHECK(a.evaluations == b.evaluations);
-  CHECK(a.iterations == b.iterations);
-  CHECK(a.status == b.status);
-  // Bit-identical only where the batched and the single FK are (FK test "batched FK equals
-  // single FK": without FMA contraction they do the same IEEE operations).
-#if !defined(__FMA__)
-  CHECK(a.theta == b.theta);
-  CHECK(a.objective == b.objective);
-  CHECK(a.history == b.history);
-#else
-  CHECK(a.history.front() == b.history.front());
-#endif
-}
 
 }  // namespace
 
@@ -95,7 +81,7 @@ TEST_CASE("asynchronous PSO equals the sequential loop bit for bit", "[solver][p
     SolveOptions o;
     o.seed = seed;
     const IkProblem problem(robot, kPaperTarget);
-    checkSame(solver.solve(problem, o), sequentialPso(problem, o, solver.params()));
+    testing::checkSameSolve(solver.solve(problem, o), sequentialPso(problem, o, solver.params()));
   }
   SECTION("odd population, evaluation cap inside an iteration, early stop") {
     SolveOptions o;
@@ -103,11 +89,11 @@ TEST_CASE("asynchronous PSO equals the sequential loop bit for bit", "[solver][p
     o.iterations = 30;
     o.max_evaluations = 37 * 20 + 11;
     const IkProblem problem(robot, Eigen::Vector3d(-40, 25, 250));
-    checkSame(solver.solve(problem, o), sequentialPso(problem, o, solver.params()));
+    testing::checkSameSolve(solver.solve(problem, o), sequentialPso(problem, o, solver.params()));
     o.max_evaluations = 0;
     o.stop_at_tolerance = true;
     o.tolerance_mm = 0.5;
-    checkSame(solver.solve(problem, o), sequentialPso(problem, o, solver.params()));
+    testing::checkSameSolve(solver.solve(problem, o), sequentialPso(problem, o, solver.params()));
   }
   SECTION("with an extra term (evaluated on acceptance) and other coefficients") {
     IkProblem problem(robot, kPaperTarget);
@@ -119,7 +105,7 @@ TEST_CASE("asynchronous PSO equals the sequential loop bit for bit", "[solver][p
     for (std::uint64_t seed : {4, 5}) {
       SolveOptions o;
       o.seed = seed;
-      checkSame(PsoSolver(p).solve(problem, o), sequentialPso(problem, o, p));
+      testing::checkSameSolve(PsoSolver(p).solve(problem, o), sequentialPso(problem, o, p));
     }
   }
 }
