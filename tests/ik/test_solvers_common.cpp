@@ -100,8 +100,10 @@ TEST_CASE("an unreachable target is an outcome with the best residual", "[solver
   const IkProblem problem(dcmSCdcr(), Eigen::Vector3d(0, 0, 1000));
   for (const auto& name : solverNames()) {
     DYNAMIC_SECTION(name) {
+      // The paper's budget (80 iterations): over 300 seeds every solver ended within 0.92 mm of
+      // the optimum there. (With 20 iterations ABC, BA and GA ended beyond 645 mm for 13-35 %
+      // of seeds: a check at that budget passed or failed with the seed.)
       SolveOptions o;
-      o.iterations = 20;
       const SolveResult r = makeSolver(name)->solve(problem, o);
       CHECK(r.status == SolveStatus::BudgetExhausted);
       CHECK(!r.converged());
