@@ -54,16 +54,9 @@ double IkProblem::objective(const Eigen::VectorXd& q, Workspace& ws, double* pos
   const Eigen::Vector3d tip = tipPosition(robot_, q);
   const double e2 = (target_ - tip).squaredNorm();
   if (position_error_sq) *position_error_sq = e2;
-  double f = 0.5 * e2;
-  int offset = 3;
-  for (std::size_t i = 0; i < terms_.size(); ++i) {
-    const int m = terms_[i]->size();
-    auto r = ws.residuals.segment(offset, m);
-    terms_[i]->residuals(q, tip, ws.scratch[i].get(), r);
-    f += 0.5 * r.squaredNorm();
-    offset += m;
-  }
-  return f;
+  // The same sum as Search::accept's (position part + termsObjective), so evaluating a point
+  // directly or ahead gives the same bits for any number of terms.
+  return terms_.empty() ? 0.5 * e2 : 0.5 * e2 + termsObjective(q, tip, ws);
 }
 
 void IkProblem::positionObjectives(const Eigen::Ref<const Eigen::MatrixXd>& q, Workspace& ws,
