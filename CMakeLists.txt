@@ -61,6 +61,10 @@ target_compile_options(arcik PRIVATE -Wall -Wextra -Wpedantic)
 # -fno-trapping-math allows. It changes no value: arcik never reads floating-point exception flags.
 set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/lib/src/kinematics/forward_kinematics.cpp
                             PROPERTIES COMPILE_OPTIONS -fno-trapping-math)
+# The GA's operators run on lanes (ga.cpp); GCC turns their per-lane sqrt into one vector
+# instruction only when sqrt need not set errno. arcik never reads errno.
+set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/lib/src/ik/solvers/ga.cpp
+                            PROPERTIES COMPILE_OPTIONS "-fno-math-errno;-fno-trapping-math")
 if(ARCIK_NATIVE)
   target_compile_options(arcik PUBLIC -march=native)
 endif()

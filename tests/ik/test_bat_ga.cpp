@@ -90,23 +90,27 @@ void checkEverythingWithinBounds(const Solver& solver) {
   const Robot robot = dcmSCdcr();
   // The paper's target, and one beyond reach sideways, which drives the search into the walls.
   for (const Eigen::Vector3d& target : {kPaperTarget, Eigen::Vector3d(400, -250, -50)}) {
-    auto recorder = std::make_shared<RecordingTerm>();
-    IkProblem problem(robot, target);
-    problem.addTerm(recorder);
-    SolveOptions o;
-    o.seed = 3;
-    const SolveResult r = solver.solve(problem, o);
-    INFO(r.report());
-    REQUIRE(static_cast<long long>(recorder->seen.size()) >= r.evaluations);
-    int outside = 0;
     double closest_to_wall = kInf;
-    for (const auto& q : recorder->seen) {
-      if (!robot.withinBounds(q)) ++outside;
-      closest_to_wall = std::min({closest_to_wall, (q - robot.lowerBounds()).minCoeff(),
-                                  (robot.upperBounds() - q).minCoeff()});
+    // How close one solve comes to a wall depends on its seed (the GA's bounded operators end
+    // within 1e-2 rad in about 2 of 3 seeds at this budget): the closest of 8 seeds.
+    for (std::uint64_t seed = 3; seed <= 10; ++seed) {
+      auto recorder = std::make_shared<RecordingTerm>();
+      IkProblem problem(robot, target);
+      problem.addTerm(recorder);
+      SolveOptions o;
+      o.seed = seed;
+      const SolveResult r = solver.solve(problem, o);
+      INFO(r.report());
+      REQUIRE(static_cast<long long>(recorder->seen.size()) >= r.evaluations);
+      int outside = 0;
+      for (const auto& q : recorder->seen) {
+        if (!robot.withinBounds(q)) ++outside;
+        closest_to_wall = std::min({closest_to_wall, (q - robot.lowerBounds()).minCoeff(),
+                                    (robot.upperBounds() - q).minCoeff()});
+      }
+      CHECK(outside == 0);
+      CHECK(robot.withinBounds(r.theta));
     }
-    CHECK(outside == 0);
-    CHECK(robot.withinBounds(r.theta));
     // Beyond reach, the search presses against the walls, so the bounds handling was exercised
     // (BA clamps onto them; the GA's bounded operators approach them: within 0.3 % of the range).
     if (target != kPaperTarget) CHECK(closest_to_wall < 1e-2);
@@ -428,4 +432,83 @@ TEST_CASE("GA operators equal Deb's reference formulas", "[solver][ga]") {
       CHECK(worst_mutation <= 1e-12 * (ub - lb));
     }
   }
+}
+
+TEST_CASE("GA breeding on lanes: every width gives the same children, Deb's within rounding", "[solver][ga]") {
+  std::uint64_t state = 99;
+  auto uniform = [&state] {  // splitmix64
+    std::uint64_t z = (state += 0x9e3779b97f4a7c15ULL);
+    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
+    z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
+    return static_cast<double>((z ^ (z >> 31)) >> 11) * 0x1.0p-53;
+  };
+  // 9 variables (lanes and a scalar tail), one of them fixed (lb == ub); parents on bounds,
+  // equal genes, uncrossed variables and both coins.
+  const int d = 9, pairs = 300;
+  Eigen::VectorXd lb(d), ub(d);
+  for (int j = 0; j < d; ++j) {
+    lb[j] = -3.0 * uniform();
+    ub[j] = j == 4 ? lb[j] : lb[j] + 0.1 + 5.0 * uniform();
+  }
+  Eigen::MatrixXd p1(d, pairs), p2(d, pairs), u(d, pairs), crossed(d, pairs), coin(d, pairs), v1(d, pairs), v2(d, pairs);
+  for (int k = 0; k < pairs; ++k)
+    for (int j = 0; j < d; ++j) {
+      p1(j, k) = lb[j] + (ub[j] - lb[j]) * uniform();
+      p2(j, k) = k % 5 == 0 ? p1(j, k) : lb[j] + (ub[j] - lb[j]) * uniform();
+      if (k % 7 == 0) p1(j, k) = lb[j];
+      if (k % 11 == 0) p2(j, k) = ub[j];
+      u(j, k) = uniform();
+      crossed(j, k) = uniform() < 0.8 ? 1.0 : 0.0;
+      coin(j, k) = uniform() < 0.5 ? 1.0 : 0.0;
+      v1(j, k) = uniform();
+      v2(j, k) = uniform();
+    }
+  for (const double eta_m : {200.0, 20.0, 2.5}) {
+    GaParams params;
+    params.eta_m = eta_m;
+    params.eta_c = eta_m == 2.5 ? 15.0 : 1.0;
+    Eigen::MatrixXd a1, a2;
+    detail::gaBreed(params, lb, ub, p1, p2, u, crossed, coin, v1, v2, a1, a2, 1);
+    std::vector<int> widths = {2};
+    if (detail::gaWidestLanes() == 4) widths.push_back(4);
+    for (const int lanes : widths) {
+      Eigen::MatrixXd b1, b2;
+      detail::gaBreed(params, lb, ub, p1, p2, u, crossed, coin, v1, v2, b1, b2, lanes);
+      INFO("eta_m " << eta_m << ", " << lanes << " lanes");
+      CHECK((b1.array() == a1.array()).all());
+      CHECK((b2.array() == a2.array()).all());
+    }
+    double worst = 0.0;
+    int mutated = 0, crossed_genes = 0;
+    for (int k = 0; k < pairs; ++k)
+      for (int j = 0; j < d; ++j) {
+        double c1 = p1(j, k), c2 = p2(j, k);
+        if (crossed(j, k) != 0.0 && std::abs(c1 - c2) > 1e-14) {
+          double lo, hi;
+          debSbx(std::min(c1, c2), std::max(c1, c2), lb[j], ub[j], params.eta_c, u(j, k), lo, hi);
+          c1 = coin(j, k) != 0.0 ? hi : lo;
+          c2 = coin(j, k) != 0.0 ? lo : hi;
+          ++crossed_genes;
+        }
+        const double pm = params.mutation_probability;
+        if (lb[j] < ub[j]) {
+          if (v1(j, k) < pm) c1 = debMutation(c1, lb[j], ub[j], params.eta_m, v1(j, k) / pm), ++mutated;
+          if (v2(j, k) < pm) c2 = debMutation(c2, lb[j], ub[j], params.eta_m, v2(j, k) / pm), ++mutated;
+        }
+        const double range = std::max(ub[j] - lb[j], 1e-300);
+        worst = std::max({worst, std::abs(a1(j, k) - c1) / range, std::abs(a2(j, k) - c2) / range});
+        REQUIRE(a1(j, k) >= lb[j]);
+        REQUIRE(a1(j, k) <= ub[j]);
+        REQUIRE(a2(j, k) >= lb[j]);
+        REQUIRE(a2(j, k) <= ub[j]);
+      }
+    INFO("eta_m " << eta_m);
+    CHECK(mutated > pairs * d / 2);
+    CHECK(crossed_genes > pairs * d / 2);
+    CHECK(worst <= 1e-10);
+  }
+  GaParams params;
+  Eigen::MatrixXd c1, c2;
+  CHECK_THROWS_AS(detail::gaBreed(params, lb, ub, p1, p2, u, crossed, coin, v1, v2, c1, c2, 3), ParameterError);
+  CHECK_THROWS_AS(detail::gaBreed(params, lb, ub, p1.leftCols(3), p2, u, crossed, coin, v1, v2, c1, c2, 1), ParameterError);
 }

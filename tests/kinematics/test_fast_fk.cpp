@@ -104,6 +104,41 @@ TEST_CASE("fast sin/cos agrees with libm to a few ulp", "[fk][math]") {
   }
 }
 
+TEST_CASE("fast log, exp and small roots agree with libm, on scalars and lanes alike", "[fk][math]") {
+  detail::Rng rng(7);
+  double worst_log = 0.0, worst_exp = 0.0, worst_root = 0.0, worst_root_near_one = 0.0;
+  bool lanes_equal = true;
+  for (int i = 0; i < 200000; ++i) {
+    // x over the whole positive range, subnormals included, and densely in [0, 1].
+    const double x = i % 2 ? std::exp(-745.0 * rng.uniform()) * (1.0 + rng.uniform()) : rng.uniform();
+    if (x > 0.0 && x != 1.0) worst_log = std::max(worst_log, ulps(detail::logKernel(x), std::log(x)));
+    const double y = -708.0 + 1417.0 * rng.uniform();
+    worst_exp = std::max(worst_exp, ulps(detail::expKernel(y), std::exp(y)));
+    const double p = i % 3 == 0 ? 0.2 : 1.0 / 201;
+    const double r = detail::smallRootKernel(x, p);
+    // e^(p log x): log's rounding is amplified by |p log x| (up to 149 here), so the bound is relative.
+    worst_root = std::max(worst_root, std::abs(r - std::pow(x, p)) / std::pow(x, p));
+    if (x >= 0x1p-52 && p < 0.1) worst_root_near_one = std::max(worst_root_near_one, ulps(r, std::pow(x, p)));
+    const detail::Double4 xv = {x, 0.5 * x, x * x, 1.0 - x};
+    const detail::Double4 rv = detail::smallRootKernel(xv, p);
+    const detail::Double2 rv2 = detail::smallRootKernel(detail::Double2{x, 1.0 - x}, p);
+    for (int l = 0; l < 4; ++l) lanes_equal = lanes_equal && rv[l] == detail::smallRootKernel(xv[l], p);
+    lanes_equal = lanes_equal && rv2[0] == r && rv2[1] == detail::smallRootKernel(1.0 - x, p);
+  }
+  CHECK(worst_log <= 1.0);
+  CHECK(worst_exp <= 1.0);
+  CHECK(worst_root <= 1e-13);
+  CHECK(worst_root_near_one <= 4.0);  // the GA's mutation roots: x >= 2^-52, so |p log x| < 0.2
+  CHECK(lanes_equal);
+  // Exact points and the ends of the domain.
+  CHECK(detail::logKernel(1.0) == 0.0);
+  CHECK(detail::expKernel(0.0) == 1.0);
+  CHECK(detail::smallRootKernel(0.0, 0.2) == 0.0);
+  CHECK(detail::smallRootKernel(1.0, 1.0 / 201) == 1.0);
+  CHECK(ulps(detail::smallRootKernel(4.9e-324, 0.2), std::pow(4.9e-324, 0.2)) <= 64.0);
+  CHECK(ulps(detail::logKernel(2.2250738585072014e-308), std::log(2.2250738585072014e-308)) <= 1.0);
+}
+
 TEST_CASE("fast sin/cos special values", "[fk][math]") {
   double s, c;
   detail::sinCos(0.0, s, c);

@@ -52,6 +52,35 @@ ARCIK_INLINE D absolute(D x) {
   return reinterpret_cast<D>(reinterpret_cast<M>(x) & (M{} + 0x7fffffffffffffff));
 }
 
+// std::max, std::min and std::clamp bit for bit ((a < b) ? b : a, (b < a) ? b : a, and
+// v < lo ? lo : hi < v ? hi : v), for doubles and lanes, without branches.
+template <class D>
+ARCIK_INLINE D maxOf(D a, D b) { return blend(a < b, b, a); }
+template <class D>
+ARCIK_INLINE D minOf(D a, D b) { return blend(b < a, b, a); }
+template <class D>
+ARCIK_INLINE D clampOf(D v, D lo, D hi) { return blend(v < lo, lo, blend(hi < v, hi, v)); }
+// Unaligned loads and stores of the lanes at p.
+template <class D>
+ARCIK_INLINE D loadLanes(const double* p) {
+  D x;
+  std::memcpy(&x, p, sizeof x);
+  return x;
+}
+template <class D>
+ARCIK_INLINE void storeLanes(double* p, D x) { std::memcpy(p, &x, sizeof x); }
+// f applied to each lane: for libm functions without a lane-wise form (the compiler turns
+// sqrt into one vector instruction where math errno is off).
+template <class D, class F>
+ARCIK_INLINE D lanewise(D x, F f) {
+  if constexpr (sizeof(D) == sizeof(double)) {
+    return f(x);
+  } else {
+    for (int l = 0; l < static_cast<int>(sizeof(D) / sizeof(double)); ++l) x[l] = f(x[l]);
+    return x;
+  }
+}
+
 // Cephes' minimax polynomials for |r| <= pi/4 in z = r^2 (sin.c): sin r = r + r z sinTail(z),
 // cos r = 1 - z/2 + z^2 cosTail(z), each within 1 ulp there.
 template <class D>
@@ -90,6 +119,91 @@ ARCIK_INLINE void sinCosKernel(D x, D& s, D& c) {
   const D sv = blend(odd, pc, ps), cv = blend(odd, ps, pc);
   s = blend((f < -0.125) | (f > 0.375), -sv, sv);  // quadrants 2 and 3
   c = blend((f > 0.125) | (f < -0.375), -cv, cv);  // quadrants 1 and 2
+}
+
+// The integer lanes of D (same width), for the bit manipulations of logKernel and expKernel.
+template <class D>
+struct LaneBits;
+template <>
+struct LaneBits<double> {
+  typedef std::uint64_t type;
+};
+template <>
+struct LaneBits<Double2> {
+  typedef std::uint64_t type __attribute__((vector_size(16)));
+};
+template <>
+struct LaneBits<Double4> {
+  typedef std::uint64_t type __attribute__((vector_size(32)));
+};
+template <class D, class U = typename LaneBits<D>::type>
+ARCIK_INLINE U bitsOf(D x) {
+  U u;
+  std::memcpy(&u, &x, sizeof u);
+  return u;
+}
+template <class D, class U>
+ARCIK_INLINE D fromBits(U u) {
+  D x;
+  std::memcpy(&x, &u, sizeof x);
+  return x;
+}
+
+// ln 2 = kLn2Hi + kLn2Lo; kLn2Hi has 21 trailing zero bits, so k * kLn2Hi is exact for |k| < 2^21.
+constexpr double kLn2Hi = 6.93147180369123816490e-01, kLn2Lo = 1.90821492927058770002e-10;
+
+// Natural logarithm of a positive finite x (normal or subnormal; 0, negatives, inf and NaN give
+// garbage), within about 1 ulp. The reduction is fdlibm's (e_log.c): x = 2^k (1 + f) with
+// 1 + f in [sqrt(1/2), sqrt(2)), s = f / (2 + f), and log(1 + f) = f - (f^2/2 - s (f^2/2 + R)),
+// where R = 2 s^2 / 3 + 2 s^4 / 5 + ... is here the atanh series itself, to s^20 (|s| < 0.1716:
+// the first term left out is below 1e-18 of the result).
+template <class D>
+ARCIK_INLINE D logKernel(D x) {
+  typedef typename LaneBits<D>::type U;
+  constexpr double kTwo52 = 4503599627370496.0;
+  const auto tiny = x < 2.2250738585072014e-308;  // subnormal: scaled up by 2^54 first
+  x = blend(tiny, x * 18014398509481984.0, x);
+  const U bits = bitsOf(x);
+  // The exponent field as a double: 2^52 + field is exact in the bits 0x433 << 52 | field.
+  D k = fromBits<D>((bits >> 52) | (U{} + 0x4330000000000000ULL)) - (kTwo52 + 1023.0);
+  k = blend(tiny, k - 54.0, k);
+  D m = fromBits<D>((bits & (U{} + 0x000fffffffffffffULL)) | (U{} + 0x3ff0000000000000ULL));  // [1, 2)
+  const auto big = m > 1.41421356237309504880;
+  m = blend(big, 0.5 * m, m);
+  k = blend(big, k + 1.0, k);
+  const D f = m - 1.0;  // exact (Sterbenz)
+  const D s = f / (2.0 + f);
+  const D z = s * s;
+  const D r = z * (2.0 / 3 + z * (2.0 / 5 + z * (2.0 / 7 + z * (2.0 / 9 + z * (2.0 / 11 + z * (2.0 / 13 + z * (2.0 / 15 +
+              z * (2.0 / 17 + z * (2.0 / 19 + z * (2.0 / 21))))))))));
+  const D hfsq = 0.5 * f * f;
+  return k * kLn2Hi - ((hfsq - (s * (hfsq + r) + k * kLn2Lo)) - f);
+}
+
+// e^y for y in [-708, 709] (a normal result; other y give garbage), within about 1 ulp: y = k ln 2
+// + r with k the nearest integer to y / ln 2 (Cody-Waite, |r| <= ln 2 / 2), e^r by its Taylor
+// series to r^13 (the first term left out is below 5e-18), scaled by 2^k through the exponent bits.
+template <class D>
+ARCIK_INLINE D expKernel(D y) {
+  typedef typename LaneBits<D>::type U;
+  constexpr double kRound = 6755399441055744.0;  // 1.5 * 2^52: adding it rounds to an integer
+  const D kr = y * 1.44269504088896338700 + kRound;
+  const D k = kr - kRound;
+  const D r = (y - k * kLn2Hi) - k * kLn2Lo;
+  const D p = 1.0 + r * (1.0 + r * (1.0 / 2 + r * (1.0 / 6 + r * (1.0 / 24 + r * (1.0 / 120 + r * (1.0 / 720 +
+              r * (1.0 / 5040 + r * (1.0 / 40320 + r * (1.0 / 362880 + r * (1.0 / 3628800 + r * (1.0 / 39916800 +
+              r * (1.0 / 479001600 + r * (1.0 / 6227020800.0)))))))))))));
+  // kr's low bits hold k in two's complement (relative to kRound's): k + 1023 is the exponent field.
+  const U field = bitsOf(kr) - bitsOf(D{} + kRound) + (U{} + 1023);
+  return p * fromBits<D>(field << 52);
+}
+
+// x^p for x in [0, inf) and p in (0, 0.2] (the small roots of the GA's operators), as
+// e^(p log x), within a few ulp; x = 0 gives 0. |p log x| <= 0.2 * 745 keeps e^ normal.
+template <class D>
+ARCIK_INLINE D smallRootKernel(D x, double p) {
+  const D r = expKernel(p * logKernel(x));
+  return blend(x == 0.0, D{}, r);
 }
 
 #pragma GCC diagnostic pop

@@ -2,12 +2,19 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <numeric>
 #include <string>
 #include <utility>
+#include <vector>
 
 #include "arcik/errors.hpp"
 #include "arcik/ik/search.hpp"
+#include "arcik/kinematics/fast_math.hpp"
+
+// The 4-lane kernels are always inlined into the AVX2 clone (see fast_math.hpp), so GCC's note
+// on the ABI of 32-byte vectors in a baseline build does not apply.
+#pragma GCC diagnostic ignored "-Wpsabi"
 
 namespace arcik {
 
@@ -28,62 +35,72 @@ GaSolver::GaSolver(GaParams params) : params_(params) { params_.validate(); }
 
 namespace {
 
-// x^(eta + 1) and x^(1 / (eta + 1)) for x >= 0, the powers of SBX and polynomial mutation. For
-// an integer eta + 1 (the defaults: 2 and 201) the power is taken by repeated squaring and the
-// small roots by sqrt / cbrt: a few ulp from std::pow, about ten times cheaper (issue 5); any
-// other eta goes to std::pow.
+using detail::blend;
+
+
+// x^(eta + 1) and x^(1 / (eta + 1)) for x in [0, 1], the powers of SBX and polynomial mutation,
+// on scalars or lanes. For an integer eta + 1 (the defaults: 2 and 201) the power is taken by
+// repeated squaring; the small roots are sqrt / cbrt, and roots of index 5 or more (eta_m's 201)
+// e^(log x / (eta + 1)) by fast_math's kernels, within 1e-13 relative of std::pow and, on lanes,
+// a fraction of its cost (issue 5). Other exponents go to std::pow lane by lane.
 class EtaPower {
  public:
   explicit EtaPower(double eta)
       : e_(eta + 1.0), inv_(1.0 / (eta + 1.0)), n_(e_ == std::floor(e_) ? static_cast<int>(e_) : 0) {}
-  double power(double x) const {
-    if (n_ == 0) return std::pow(x, e_);
-    double r = 1.0, b = x;
+  template <class D>
+  ARCIK_INLINE D power(D x) const {
+    if (n_ == 0) return detail::lanewise(x, [e = e_](double v) { return std::pow(v, e); });
+    D r = D{} + 1.0, b = x;
     for (int k = n_;;) {
       if (k & 1) r *= b;
       if ((k >>= 1) == 0) return r;
       b *= b;
     }
   }
-  double root(double x) const {
+  template <class D>
+  ARCIK_INLINE D root(D x) const {
     switch (n_) {
       case 1: return x;
-      case 2: return std::sqrt(x);
-      case 3: return std::cbrt(x);
-      case 4: return std::sqrt(std::sqrt(x));
-      default: return std::pow(x, inv_);
+      case 2: return sqrtOf(x);
+      case 3: return detail::lanewise(x, [](double v) { return std::cbrt(v); });
+      case 4: return sqrtOf(sqrtOf(x));
+      default:
+        if (e_ >= 5.0) return detail::smallRootKernel(x, inv_);
+        return detail::lanewise(x, [p = inv_](double v) { return std::pow(v, p); });
     }
   }
 
  private:
+  template <class D>
+  ARCIK_INLINE static D sqrtOf(D x) { return detail::lanewise(x, [](double v) { return std::sqrt(v); }); }
   double e_, inv_;
   int n_;  // eta + 1 when it is an integer (eta <= 1000 is validated), else 0
 };
 
-// SBX on one variable, bounded (Deb & Agrawal 1995; the bounded spread factors of Deb's NSGA-II
-// code): children c1 <= c2 around parents y1 < y2 whose spread distribution is cut at the bounds.
+// SBX's spread factor for one child (Deb & Agrawal 1995; the bounded form of Deb's NSGA-II code).
 // Deb's code, per child: beta = 1 + 2 (y1 - lb) / dy, alpha = 2 - beta^-(eta + 1), and
 // betaq = (u alpha)^(1 / (eta + 1)) when u <= 1 / alpha, else (1 / (2 - u alpha))^(1 / (eta + 1)).
 // The same values with two divisions per child instead of four (beta^-1 = dy / (dy + 2 (y1 - lb)),
 // u <= 1 / alpha as u alpha <= 1 since alpha >= 1) and the case as a select, not a branch: u is
 // random, so the branch was mispredicted about as often as taken (issue 5). Equal to Deb's
 // expressions to rounding (tested against them).
-inline double sbxSpread(double inv_beta, double u, const EtaPower& eta) {
-  const double alpha = 2.0 - eta.power(inv_beta);
-  const double ua = u * alpha;
-  const double arg = ua <= 1.0 ? ua : 1.0 / (2.0 - ua);
-  return eta.root(arg);
+template <class D>
+ARCIK_INLINE D sbxSpread(D inv_beta, D u, const EtaPower& eta) {
+  const D alpha = 2.0 - eta.power(inv_beta);
+  const D ua = u * alpha;
+  return eta.root(blend(ua <= 1.0, ua, 1.0 / (2.0 - ua)));
 }
 
-void sbxVariable(double y1, double y2, double lb, double ub, const EtaPower& eta, double u, double& c1, double& c2) {
-  const double dy = y2 - y1;
-  const double b1 = sbxSpread(dy / (dy + 2.0 * (y1 - lb)), u, eta);
-  const double b2 = sbxSpread(dy / (dy + 2.0 * (ub - y2)), u, eta);
-  c1 = 0.5 * ((y1 + y2) - b1 * dy);
-  c2 = 0.5 * ((y1 + y2) + b2 * dy);
-  // The bounded form keeps both in [lb, ub] up to rounding.
-  c1 = std::clamp(c1, lb, ub);
-  c2 = std::clamp(c2, lb, ub);
+// SBX on one variable of parents ya, yb: children lo <= hi around y1 = min, y2 = max, whose
+// spread distribution is cut at the bounds, so both lie in [lb, ub] (clamped against rounding).
+template <class D>
+ARCIK_INLINE void sbxLanes(D ya, D yb, D lb, D ub, D u, const EtaPower& eta, D& lo, D& hi) {
+  const D y1 = detail::minOf(ya, yb), y2 = detail::maxOf(ya, yb);
+  const D dy = y2 - y1;
+  const D b1 = sbxSpread(dy / (dy + 2.0 * (y1 - lb)), u, eta);
+  const D b2 = sbxSpread(dy / (dy + 2.0 * (ub - y2)), u, eta);
+  lo = detail::clampOf(0.5 * ((y1 + y2) - b1 * dy), lb, ub);
+  hi = detail::clampOf(0.5 * ((y1 + y2) + b2 * dy), lb, ub);
 }
 
 // Polynomial mutation of one variable, bounded (Deb & Goyal 1996; Deb's NSGA-II code):
@@ -91,28 +108,156 @@ void sbxVariable(double y1, double y2, double lb, double ub, const EtaPower& eta
 //   else:     dq = 1 - (2(1 - u) + 2(u - 0.5) (1 - (ub - y) / range)^(eta + 1))^(1 / (eta + 1))
 // Both cases have the same shape, so they are one computation on selected operands (u is
 // random: a branch on it was mispredicted half the time), with 1 / range given.
-double polynomialMutation(double y, double lb, double ub, double inv_range, const EtaPower& eta, double u) {
-  const bool low = u < 0.5;
-  const double xy = 1.0 - (low ? y - lb : ub - y) * inv_range;
-  const double a = low ? 2.0 * u : 2.0 * (1.0 - u);
-  const double b = low ? 1.0 - 2.0 * u : 2.0 * (u - 0.5);
-  const double r = eta.root(a + b * eta.power(xy));
-  const double dq = low ? r - 1.0 : 1.0 - r;
-  return std::clamp(y + dq * (ub - lb), lb, ub);
+template <class D>
+ARCIK_INLINE D mutationLanes(D y, D lb, D ub, D inv_range, D u, const EtaPower& eta) {
+  const auto low = u < 0.5;
+  const D xy = 1.0 - blend(low, y - lb, ub - y) * inv_range;
+  const D a = blend(low, 2.0 * u, 2.0 * (1.0 - u));
+  const D b = blend(low, 1.0 - 2.0 * u, 2.0 * (u - 0.5));
+  const D r = eta.root(a + b * eta.power(xy));
+  return detail::clampOf(y + blend(low, r - 1.0, 1.0 - r) * (ub - lb), lb, ub);
+}
+
+// One generation's breeding after selection: pair k's parents, draws and children, variable j of
+// the pair at k * d + j in the draw arrays. Every (pair, variable) is independent of the others,
+// so the operators run on lanes of variables: SBX where `crossed` is nonzero and the parents
+// differ by more than 1e-14 (Deb's code skips equal genes), the children swapped where `coin` is
+// nonzero, then the polynomial mutation of each child's variable whose draw v is below p_m, with
+// u = v / p_m (given v < p_m, uniform in [0, 1): one draw decides and drives the mutation).
+struct GaBreeding {
+  int d = 0, pairs = 0;
+  const double *lb = nullptr, *ub = nullptr, *inv_range = nullptr;
+  double pm = 0.0, inv_pm = 0.0;
+  const EtaPower* eta_c = nullptr;
+  const EtaPower* eta_m = nullptr;
+  const double* const* parent1 = nullptr;  // pair k's parents, d values each
+  const double* const* parent2 = nullptr;
+  double* const* child1 = nullptr;  // pair k's children
+  double* const* child2 = nullptr;
+  const double *sbx_u = nullptr, *crossed = nullptr, *coin = nullptr, *v1 = nullptr, *v2 = nullptr;
+};
+
+template <class D>
+ARCIK_INLINE void breedLanes(const GaBreeding& g, int k, int j) {
+  using detail::loadLanes;
+  const std::ptrdiff_t at = static_cast<std::ptrdiff_t>(k) * g.d + j;
+  const D ya = loadLanes<D>(g.parent1[k] + j), yb = loadLanes<D>(g.parent2[k] + j);
+  const D lb = loadLanes<D>(g.lb + j), ub = loadLanes<D>(g.ub + j), ir = loadLanes<D>(g.inv_range + j);
+  D lo, hi;
+  sbxLanes(ya, yb, lb, ub, loadLanes<D>(g.sbx_u + at), *g.eta_c, lo, hi);
+  const auto cross = (loadLanes<D>(g.crossed + at) != 0.0) & (detail::absolute(ya - yb) > 1e-14);
+  const auto flip = loadLanes<D>(g.coin + at) != 0.0;
+  D c1 = blend(cross, blend(flip, hi, lo), ya);
+  D c2 = blend(cross, blend(flip, lo, hi), yb);
+  const auto free = lb < ub;
+  const D v1 = loadLanes<D>(g.v1 + at), v2 = loadLanes<D>(g.v2 + at);
+  c1 = blend((v1 < g.pm) & free, mutationLanes(c1, lb, ub, ir, v1 * g.inv_pm, *g.eta_m), c1);
+  c2 = blend((v2 < g.pm) & free, mutationLanes(c2, lb, ub, ir, v2 * g.inv_pm, *g.eta_m), c2);
+  detail::storeLanes(g.child1[k] + j, c1);
+  detail::storeLanes(g.child2[k] + j, c2);
+}
+
+// Lanes of D, the rest one at a time: the same IEEE operations either way (no FMA contraction
+// in the portable build), so every lane width gives the same children bit for bit.
+template <class D>
+ARCIK_INLINE void breedAll(const GaBreeding& g) {
+  constexpr int kLanes = static_cast<int>(sizeof(D) / sizeof(double));
+  for (int k = 0; k < g.pairs; ++k) {
+    int j = 0;
+    for (; j + kLanes <= g.d; j += kLanes) breedLanes<D>(g, k, j);
+    for (; j < g.d; ++j) breedLanes<double>(g, k, j);
+  }
+}
+
+#if defined(__GNUC__) && defined(__x86_64__) && !defined(__AVX__)
+// The portable build carries an AVX2 clone, chosen at run time as the batched FK's is.
+__attribute__((target("avx2"))) void breedAvx2(const GaBreeding& g) { breedAll<detail::Double4>(g); }
+#define ARCIK_GA_AVX2_CLONE 1
+#endif
+
+void breed(const GaBreeding& g, int lanes) {
+  switch (lanes) {
+    case 1: breedAll<double>(g); return;
+    case 2: breedAll<detail::Double2>(g); return;
+    case 4:
+#if defined(__AVX__)
+      breedAll<detail::Double4>(g);
+      return;
+#elif defined(ARCIK_GA_AVX2_CLONE)
+      if (__builtin_cpu_supports("avx2")) {
+        breedAvx2(g);
+        return;
+      }
+#endif
+      throw ParameterError("lanes", "4 lanes need an x86-64 CPU with AVX2 (see detail::gaWidestLanes)");
+    default: throw ParameterError("lanes", "must be 1, 2 or 4");
+  }
 }
 
 }  // namespace
 
 namespace detail {
 
+int gaWidestLanes() {
+#if defined(__AVX__)
+  return 4;
+#elif defined(ARCIK_GA_AVX2_CLONE)
+  static const int lanes = __builtin_cpu_supports("avx2") ? 4 : 2;
+  return lanes;
+#else
+  return 2;
+#endif
+}
+
+void gaBreed(const GaParams& params, const Eigen::VectorXd& lb, const Eigen::VectorXd& ub, const Eigen::MatrixXd& parents1,
+             const Eigen::MatrixXd& parents2, const Eigen::MatrixXd& sbx_u, const Eigen::MatrixXd& crossed,
+             const Eigen::MatrixXd& coin, const Eigen::MatrixXd& v1, const Eigen::MatrixXd& v2, Eigen::MatrixXd& children1,
+             Eigen::MatrixXd& children2, int lanes) {
+  params.validate();
+  const int d = static_cast<int>(lb.size()), pairs = static_cast<int>(parents1.cols());
+  for (const Eigen::MatrixXd* m : {&parents1, &parents2, &sbx_u, &crossed, &coin, &v1, &v2})
+    if (m->rows() != d || m->cols() != pairs) throw ParameterError("gaBreed", "every matrix must be dim x pairs");
+  const EtaPower eta_c(params.eta_c), eta_m(params.eta_m);
+  const Eigen::VectorXd inv_range = (ub - lb).cwiseInverse();
+  children1.resize(d, pairs);
+  children2.resize(d, pairs);
+  std::vector<const double*> p1(pairs), p2(pairs);
+  std::vector<double*> c1(pairs), c2(pairs);
+  for (int k = 0; k < pairs; ++k) {
+    p1[k] = parents1.col(k).data();
+    p2[k] = parents2.col(k).data();
+    c1[k] = children1.col(k).data();
+    c2[k] = children2.col(k).data();
+  }
+  GaBreeding g;
+  g.d = d;
+  g.pairs = pairs;
+  g.lb = lb.data();
+  g.ub = ub.data();
+  g.inv_range = inv_range.data();
+  g.pm = params.mutation_probability > 0.0 ? params.mutation_probability : 1.0 / d;
+  g.inv_pm = 1.0 / g.pm;
+  g.eta_c = &eta_c;
+  g.eta_m = &eta_m;
+  g.parent1 = p1.data();
+  g.parent2 = p2.data();
+  g.child1 = c1.data();
+  g.child2 = c2.data();
+  g.sbx_u = sbx_u.data();
+  g.crossed = crossed.data();
+  g.coin = coin.data();
+  g.v1 = v1.data();
+  g.v2 = v2.data();
+  breed(g, lanes);
+}
+
 // Exposed for the tests (the reference formulas as oracle).
 void sbxVariable(double y1, double y2, double lb, double ub, double eta_c, double u, double& c1, double& c2) {
-  const EtaPower eta(eta_c);
-  sbxVariable(y1, y2, lb, ub, eta, u, c1, c2);
+  sbxLanes(y1, y2, lb, ub, u, EtaPower(eta_c), c1, c2);
 }
 
 double polynomialMutation(double y, double lb, double ub, double eta_m, double u) {
-  return polynomialMutation(y, lb, ub, 1.0 / (ub - lb), EtaPower(eta_m), u);
+  return mutationLanes(y, lb, ub, 1.0 / (ub - lb), u, EtaPower(eta_m));
 }
 
 }  // namespace detail
@@ -124,7 +269,6 @@ void GaSolver::search(detail::Search& s) const {
   require(params_.tournament_size <= n, "GaParams::tournament_size",
           "must be <= SolveOptions::population (" + std::to_string(n) + ")");
   auto& rng = s.rng();
-  const Eigen::VectorXd &lb = s.lower(), &ub = s.upper();
   const double pm = params_.mutation_probability > 0.0 ? params_.mutation_probability : 1.0 / d;
   const int k = params_.tournament_size, elites = params_.elite_count;
   const EtaPower eta_c(params_.eta_c), eta_m(params_.eta_m);
@@ -133,7 +277,6 @@ void GaSolver::search(detail::Search& s) const {
   Eigen::VectorXd fit, next_fit(n);
   s.initPopulation(pop, fit, n);
   Eigen::VectorXi order(n), pool = Eigen::VectorXi::LinSpaced(n, 0, n - 1);
-  Eigen::VectorXd c1(d), c2(d);
 
   // k distinct individuals by a partial Fisher-Yates shuffle of `pool`; the fittest wins.
   auto tournament = [&]() {
@@ -144,14 +287,42 @@ void GaSolver::search(detail::Search& s) const {
     return winner;
   };
   const Eigen::VectorXd inv_range = s.range().cwiseInverse();
-  auto mutate = [&](Eigen::VectorXd& c) {
-    for (int j = 0; j < d; ++j)
-      if (rng.uniform() < pm && ub[j] > lb[j])
-        c[j] = polynomialMutation(c[j], lb[j], ub[j], inv_range[j], eta_m, rng.uniform());
-  };
   // With the default probability 1 every variable is crossed: no draw is spent deciding it.
   const double px = params_.sbx_variable_probability;
   const bool every_variable = px >= 1.0;
+
+  // A generation's pairs, their draws and their children (the second child of an odd last
+  // pair goes to `spare`, unevaluated).
+  const int pairs = (n - elites + 1) / 2;
+  const std::size_t cells = static_cast<std::size_t>(pairs) * d;
+  std::vector<double> sbx_u(cells), crossed(cells), coin(cells), v1(cells), v2(cells), spare(d);
+  std::vector<const double*> parent1(pairs), parent2(pairs);
+  std::vector<double*> child1(pairs), child2(pairs);
+  GaBreeding g;
+  g.d = d;
+  g.pairs = pairs;
+  g.lb = s.lower().data();
+  g.ub = s.upper().data();
+  g.inv_range = inv_range.data();
+  g.pm = pm;
+  g.inv_pm = 1.0 / pm;
+  g.eta_c = &eta_c;
+  g.eta_m = &eta_m;
+  g.parent1 = parent1.data();
+  g.parent2 = parent2.data();
+  g.child1 = child1.data();
+  g.child2 = child2.data();
+  g.sbx_u = sbx_u.data();
+  g.crossed = crossed.data();
+  g.coin = coin.data();
+  g.v1 = v1.data();
+  g.v2 = v2.data();
+  for (int p = 0; p < pairs; ++p) {
+    const int i = elites + 2 * p;
+    child1[p] = next.col(i).data();
+    child2[p] = i + 1 < n ? next.col(i + 1).data() : spare.data();
+  }
+  const int lanes = detail::gaWidestLanes();
 
   while (s.nextIteration()) {
     // Elitism: the best survive unchanged; ties broken by index so the order is deterministic.
@@ -162,33 +333,37 @@ void GaSolver::search(detail::Search& s) const {
       next.col(e) = pop.col(order[e]);
       next_fit[e] = fit[order[e]];
     }
-    for (int i = elites; i < n; i += 2) {
-      const int p1 = tournament(), p2 = tournament();
-      c1 = pop.col(p1);
-      c2 = pop.col(p2);
-      if (rng.uniform() < params_.crossover_probability) {
-        for (int j = 0; j < d; ++j) {
-          // Equal genes cannot spread (Deb's code skips them).
-          if ((!every_variable && rng.uniform() >= px) || std::abs(c1[j] - c2[j]) <= 1e-14) continue;
-          const double y1 = std::min(c1[j], c2[j]), y2 = std::max(c1[j], c2[j]);
-          double a, b;
-          sbxVariable(y1, y2, lb[j], ub[j], eta_c, rng.uniform(), a, b);
-          // Which child gets which value: a fair coin, as a select (a branch on it mispredicts).
-          const bool flip = rng.uniform() < 0.5;
-          c1[j] = flip ? b : a;
-          c2[j] = flip ? a : b;
-        }
+    // Selection and every draw, pair by pair, in a fixed order; then the operators on lanes.
+    for (int p = 0; p < pairs; ++p) {
+      parent1[p] = pop.col(tournament()).data();
+      parent2[p] = pop.col(tournament()).data();
+      double* const at_u = sbx_u.data() + static_cast<std::ptrdiff_t>(p) * d;
+      double* const at_x = crossed.data() + (at_u - sbx_u.data());
+      double* const at_c = coin.data() + (at_u - sbx_u.data());
+      const bool cross = rng.uniform() < params_.crossover_probability;
+      std::uint64_t bits = 0;
+      for (int j = 0; j < d; ++j) {
+        at_x[j] = cross && (every_variable || rng.uniform() < px) ? 1.0 : 0.0;
+        at_u[j] = cross ? rng.uniform() : 0.5;
+        if (j % 64 == 0) bits = rng.next();  // the fair coins: one bit each
+        at_c[j] = static_cast<double>((bits >> (j % 64)) & 1);
       }
-      mutate(c1);
-      mutate(c2);
-      // With an odd number of children the second of the last pair is dropped, unevaluated.
-      next.col(i) = c1;
-      if (i + 1 < n) next.col(i + 1) = c2;
+      double* const at_v1 = v1.data() + (at_u - sbx_u.data());
+      double* const at_v2 = v2.data() + (at_u - sbx_u.data());
+      for (int j = 0; j < d; ++j) at_v1[j] = rng.uniform();
+      for (int j = 0; j < d; ++j) at_v2[j] = rng.uniform();
     }
+    breed(g, lanes);
     // Breeding reads only the parents' fitness, so the children are evaluated as one batch.
     if (n > elites) s.evaluateBatch(next.rightCols(n - elites), next_fit.tail(n - elites));
     pop.swap(next);
     fit.swap(next_fit);
+    // The child pointers follow the swapped storage.
+    for (int p = 0; p < pairs; ++p) {
+      const int i = elites + 2 * p;
+      child1[p] = next.col(i).data();
+      child2[p] = i + 1 < n ? next.col(i + 1).data() : spare.data();
+    }
   }
 }
 

@@ -71,35 +71,20 @@ void Swarm::step() {
 
 namespace {
 
-// std::max and std::min bit for bit ((a < b) ? b : a and (b < a) ? b : a), for doubles and for
-// SSE2 pairs, without branches.
-template <class D>
-ARCIK_INLINE D maxOf(D a, D b) { return blend(a < b, b, a); }
-template <class D>
-ARCIK_INLINE D minOf(D a, D b) { return blend(b < a, b, a); }
-template <class D>
-ARCIK_INLINE D load(const double* p) {
-  D x;
-  std::memcpy(&x, p, sizeof x);
-  return x;
-}
-template <class D>
-ARCIK_INLINE void store(double* p, D x) { std::memcpy(p, &x, sizeof x); }
-
 // Eq. 9-10 for the dimensions j..j+lanes-1 of one particle (D = double or Double2).
 template <class D>
 ARCIK_INLINE void moveLanes(int j, double w, const double* x, const double* v, const double* pb, const double* g,
                             const double* a, const double* b, const double* vmax, const double* lo, const double* hi,
                             double* xn, double* vn) {
-  const D xj = load<D>(x + j), vm = load<D>(vmax + j);
-  D vj = w * load<D>(v + j) + load<D>(a + j) * (load<D>(pb + j) - xj) + load<D>(b + j) * (load<D>(g + j) - xj);
+  const D xj = loadLanes<D>(x + j), vm = loadLanes<D>(vmax + j);
+  D vj = w * loadLanes<D>(v + j) + loadLanes<D>(a + j) * (loadLanes<D>(pb + j) - xj) + loadLanes<D>(b + j) * (loadLanes<D>(g + j) - xj);
   vj = minOf(maxOf(vj, D{} - vm), vm);
   const D free = xj + vj;  // Eq. 10
   // Absorbing walls: stop at the bound and drop the velocity (blends, not branches: which
   // particles touch a wall is random, so branches would be mispredicted).
-  const D clamped = minOf(maxOf(free, load<D>(lo + j)), load<D>(hi + j));
-  store(vn + j, blend(clamped == free, vj, D{}));
-  store(xn + j, clamped);
+  const D clamped = minOf(maxOf(free, loadLanes<D>(lo + j)), loadLanes<D>(hi + j));
+  storeLanes(vn + j, blend(clamped == free, vj, D{}));
+  storeLanes(xn + j, clamped);
 }
 
 }  // namespace
