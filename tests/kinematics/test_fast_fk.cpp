@@ -13,6 +13,10 @@
 
 using namespace arcik;
 
+// The 4-lane kernels are checked here in a baseline build, where GCC notes that passing 32-byte
+// vectors changes the ABI; they never cross a call boundary (always inlined).
+#pragma GCC diagnostic ignored "-Wpsabi"
+
 namespace {
 
 // Distance in units of the spacing of doubles at max(|reference|, 2^-1022...): ulps of the reference.

@@ -44,15 +44,16 @@ void AcoSolver::search(detail::Search& s) const {
     for (int i = from; i < to; ++i)  // a NaN objective (from a faulty term) would break the ordering
       if (std::isnan(fa[i])) fa[i] = std::numeric_limits<double>::infinity();
   };
-  auto before = [&](int a, int b) { return fa[a] < fa[b] || (fa[a] == fa[b] && a < b); };
-  auto insertionSort = [&](int from, int to) {
-    for (int i = from; i < to; ++i) order[static_cast<std::size_t>(i)] = i;
-    for (int i = from + 1; i < to; ++i) {
-      const int v = order[static_cast<std::size_t>(i)];
-      int j = i;
-      for (; j > from && before(v, order[static_cast<std::size_t>(j - 1)]); --j)
-        order[static_cast<std::size_t>(j)] = order[static_cast<std::size_t>(j - 1)];
-      order[static_cast<std::size_t>(j)] = v;
+  // Objectives are random, so every comparison below is a select or a count, not a branch (the
+  // branches of an insertion sort and a merge were mispredicted about half the time, issue 5).
+  auto before = [&](int a, int b) { return (fa[a] < fa[b]) | ((fa[a] == fa[b]) & (a < b)); };
+  // Ranks of the ants from..to-1 among themselves by counting (a strict total order, so the
+  // ranks are a permutation): order[from + rank] = ant.
+  auto rankSort = [&](int from, int to) {
+    for (int i = from; i < to; ++i) {
+      int rank = 0;
+      for (int j = from; j < to; ++j) rank += before(j, i);
+      order[static_cast<std::size_t>(from + rank)] = i;
     }
   };
   auto keep = [&](int r, int from) {
@@ -69,11 +70,15 @@ void AcoSolver::search(detail::Search& s) const {
   }
   auto rankNew = [&]() {
     sanitize(k, k + m);
-    insertionSort(k, k + m);
+    rankSort(k, k + m);
     int old = 0, fresh = k;  // the sorted archive and the sorted ants, merged
     for (int r = 0; r < k; ++r) {
-      const bool take_old = fresh == k + m || (old < k && before(old, order[static_cast<std::size_t>(fresh)]));
-      keep(r, take_old ? old++ : order[static_cast<std::size_t>(fresh++)]);
+      // Both candidates read within range; the select picks the one the merge takes.
+      const int new_ant = order[static_cast<std::size_t>(std::min(fresh, k + m - 1))];
+      const bool take_old = (fresh == k + m) | ((old < k) & before(std::min(old, k - 1), new_ant));
+      keep(r, take_old ? old : new_ant);
+      old += take_old;
+      fresh += !take_old;
     }
     archive.leftCols(k) = sorted.leftCols(k);
     fa.head(k) = fsorted.head(k);

@@ -6,6 +6,7 @@
 
 #include "arcik/errors.hpp"
 #include "arcik/ik/search.hpp"
+#include "arcik/kinematics/fast_math.hpp"
 
 namespace arcik {
 
@@ -49,7 +50,8 @@ void BatSolver::search(detail::Search& s) const {
   // sequential algorithm's (up to the FK's rounding); only the FK's cost changes. The window
   // grows while x* holds and shrinks when it moves (improvements come in runs).
   Eigen::VectorXd freq(n), accept_u(n);
-  Eigen::MatrixXd eps(d, n), cand(d, n), vnew(d, n);
+  // eps is read for every bat (a select drops it for those that fly), so it starts defined.
+  Eigen::MatrixXd eps = Eigen::MatrixXd::Zero(d, n), cand(d, n), vnew(d, n);
   std::vector<char> walks(static_cast<std::size_t>(n));
   int window = n;
 
@@ -65,21 +67,28 @@ void BatSolver::search(detail::Search& s) const {
         for (int j = 0; j < d; ++j) eps(j, i) = rng.uniform(-1.0, 1.0);
       accept_u[i] = rng.uniform();
     }
-    // Bat i's candidate (and velocity) with the current x*.
+    // Bat i's candidate (and velocity) with the current x*. Selects, not branches: whether a bat
+    // walks and whether a flight leaves the box are random, so branches on them were
+    // mispredicted often (issue 5); both arms are computed, the values are the branches' ones.
     auto build = [&](int i) {
+      const bool walk = walks[static_cast<std::size_t>(i)] != 0;
+      const double f = freq[i];
+      const double* xi = x.data() + static_cast<std::ptrdiff_t>(i) * d;
+      const double* vi = v.data() + static_cast<std::ptrdiff_t>(i) * d;
+      const double* ei = eps.data() + static_cast<std::ptrdiff_t>(i) * d;
+      double* ci = cand.data() + static_cast<std::ptrdiff_t>(i) * d;
+      double* vn = vnew.data() + static_cast<std::ptrdiff_t>(i) * d;
       for (int j = 0; j < d; ++j) {
-        const double vj = v(j, i) + (x(j, i) - best[j]) * freq[i];
-        const double c = x(j, i) + vj;
+        const double vj = vi[j] + (xi[j] - best[j]) * f;
+        const double c = xi[j] + vj;
         // Absorbing walls (as PsoSolver): a flight leaving the box drops that velocity component.
         // Yang's simplebounds keeps it; with f >= 0 the term (x_i - x*) f pushes away from x*, so
         // a kept velocity grows until every flight lands on the same corner of the box.
-        vnew(j, i) = c < lo[j] || c > hi[j] ? 0.0 : vj;
-        cand(j, i) = c;
+        vn[j] = detail::select((c < lo[j]) | (c > hi[j]), 0.0, vj);
+        const double walked = best[j] + ei[j] * step * range[j];
+        // Yang's simplebounds: every candidate, flown or walked, is clamped into the box.
+        ci[j] = std::min(std::max(detail::select(walk, walked, c), lo[j]), hi[j]);
       }
-      if (walks[static_cast<std::size_t>(i)])
-        for (int j = 0; j < d; ++j) cand(j, i) = best[j] + eps(j, i) * step * range[j];
-      // Yang's simplebounds: every candidate, flown or walked, is clamped into the box.
-      for (int j = 0; j < d; ++j) cand(j, i) = std::min(std::max(cand(j, i), lo[j]), hi[j]);
     };
     for (int first = 0; first < n;) {
       const int m = std::min(window, n - first);
@@ -90,12 +99,12 @@ void BatSolver::search(detail::Search& s) const {
       while (i < first + m && !moved) {
         const double f = s.accept(cand.col(i), i - first);
         v.col(i) = vnew.col(i);
-        if (accept_u[i] < loud[i] && f < fx[i]) {
-          x.col(i) = cand.col(i);
-          fx[i] = f;
-          loud[i] *= params_.alpha;
-          pulse[i] = pulse_now;
-        }
+        // Kept or not by selects (random outcome, as above).
+        const bool keep = (accept_u[i] < loud[i]) & (f < fx[i]);
+        for (int j = 0; j < d; ++j) x(j, i) = detail::select(keep, cand(j, i), x(j, i));
+        fx[i] = detail::select(keep, f, fx[i]);
+        loud[i] = detail::select(keep, loud[i] * params_.alpha, loud[i]);
+        pulse[i] = detail::select(keep, pulse_now, pulse[i]);
         if (f < fbest) {
           fbest = f;
           best = cand.col(i);
