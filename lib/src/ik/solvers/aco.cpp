@@ -80,8 +80,9 @@ void AcoSolver::search(detail::Search& s) const {
       old += take_old;
       fresh += !take_old;
     }
-    archive.leftCols(k) = sorted.leftCols(k);
-    fa.head(k) = fsorted.head(k);
+    // The ranked k become the archive; the rest of the swapped-in columns are the next ants'.
+    archive.swap(sorted);
+    fa.swap(fsorted);
   };
 
   // The weights depend only on the rank, so the selection probabilities are fixed.
