@@ -450,7 +450,8 @@ TEST_CASE("GA breeding on lanes: every width gives the same children, Deb's with
     lb[j] = -3.0 * uniform();
     ub[j] = j == 4 ? lb[j] : lb[j] + 0.1 + 5.0 * uniform();
   }
-  Eigen::MatrixXd p1(d, pairs), p2(d, pairs), u(d, pairs), crossed(d, pairs), coin(d, pairs), v1(d, pairs), v2(d, pairs);
+  Eigen::MatrixXd p1(d, pairs), p2(d, pairs), u(d, pairs), crossed(d, pairs), coin(d, pairs);
+  Eigen::MatrixXd v1(d, pairs), v2(d, pairs);
   for (int k = 0; k < pairs; ++k)
     for (int j = 0; j < d; ++j) {
       p1(j, k) = lb[j] + (ub[j] - lb[j]) * uniform();
@@ -510,5 +511,6 @@ TEST_CASE("GA breeding on lanes: every width gives the same children, Deb's with
   GaParams params;
   Eigen::MatrixXd c1, c2;
   CHECK_THROWS_AS(detail::gaBreed(params, lb, ub, p1, p2, u, crossed, coin, v1, v2, c1, c2, 3), ParameterError);
-  CHECK_THROWS_AS(detail::gaBreed(params, lb, ub, p1.leftCols(3), p2, u, crossed, coin, v1, v2, c1, c2, 1), ParameterError);
+  const Eigen::MatrixXd few = p1.leftCols(3);
+  CHECK_THROWS_AS(detail::gaBreed(params, lb, ub, few, p2, u, crossed, coin, v1, v2, c1, c2, 1), ParameterError);
 }

@@ -1,9 +1,14 @@
 #pragma once
-// sin and cos together, inline and branch-free, written once for scalars and for SIMD vectors
-// (SSE2, the x86-64 baseline, and AVX2 where the FK picks it at run time). The polynomials and the three-part reduction constants are those
-// of Cephes (Moshier 1989, sin.c): minimax on [-pi/4, pi/4], within 1 ulp there; the argument is
-// reduced by the nearest multiple of pi/2 in Cody-Waite form (Cody & Waite 1980), exact while
-// that multiple fits the leading part's spare bits, which kSinCosReducedMax keeps well inside.
+// Elementary functions inline and branch-free, written once for scalars and for SIMD vectors
+// (SSE2, the x86-64 baseline, and AVX2 where the FK and the GA pick it at run time), so every
+// lane width gives the same bits:
+// - sin and cos together: the polynomials and the three-part reduction constants are those of
+//   Cephes (Moshier 1989, sin.c): minimax on [-pi/4, pi/4], within 1 ulp there; the argument is
+//   reduced by the nearest multiple of pi/2 in Cody-Waite form (Cody & Waite 1980), exact while
+//   that multiple fits the leading part's spare bits, which kSinCosReducedMax keeps well inside;
+// - log and exp (fdlibm's reductions, series to full precision) and the small roots built on
+//   them, for the GA's polynomial mutation;
+// - selects, min/max/clamp and lane loads used by the solvers' vectorised operators.
 
 #include <cmath>
 #include <cstdint>
@@ -174,8 +179,8 @@ ARCIK_INLINE D logKernel(D x) {
   const D f = m - 1.0;  // exact (Sterbenz)
   const D s = f / (2.0 + f);
   const D z = s * s;
-  const D r = z * (2.0 / 3 + z * (2.0 / 5 + z * (2.0 / 7 + z * (2.0 / 9 + z * (2.0 / 11 + z * (2.0 / 13 + z * (2.0 / 15 +
-              z * (2.0 / 17 + z * (2.0 / 19 + z * (2.0 / 21))))))))));
+  const D r = z * (2.0 / 3 + z * (2.0 / 5 + z * (2.0 / 7 + z * (2.0 / 9 + z * (2.0 / 11 + z * (2.0 / 13 +
+              z * (2.0 / 15 + z * (2.0 / 17 + z * (2.0 / 19 + z * (2.0 / 21))))))))));
   const D hfsq = 0.5 * f * f;
   return k * kLn2Hi - ((hfsq - (s * (hfsq + r) + k * kLn2Lo)) - f);
 }

@@ -209,10 +209,10 @@ int gaWidestLanes() {
 #endif
 }
 
-void gaBreed(const GaParams& params, const Eigen::VectorXd& lb, const Eigen::VectorXd& ub, const Eigen::MatrixXd& parents1,
-             const Eigen::MatrixXd& parents2, const Eigen::MatrixXd& sbx_u, const Eigen::MatrixXd& crossed,
-             const Eigen::MatrixXd& coin, const Eigen::MatrixXd& v1, const Eigen::MatrixXd& v2, Eigen::MatrixXd& children1,
-             Eigen::MatrixXd& children2, int lanes) {
+void gaBreed(const GaParams& params, const Eigen::VectorXd& lb, const Eigen::VectorXd& ub,
+             const Eigen::MatrixXd& parents1, const Eigen::MatrixXd& parents2, const Eigen::MatrixXd& sbx_u,
+             const Eigen::MatrixXd& crossed, const Eigen::MatrixXd& coin, const Eigen::MatrixXd& v1,
+             const Eigen::MatrixXd& v2, Eigen::MatrixXd& children1, Eigen::MatrixXd& children2, int lanes) {
   params.validate();
   const int d = static_cast<int>(lb.size()), pairs = static_cast<int>(parents1.cols());
   for (const Eigen::MatrixXd* m : {&parents1, &parents2, &sbx_u, &crossed, &coin, &v1, &v2})

@@ -77,7 +77,8 @@ ARCIK_INLINE void moveLanes(int j, double w, const double* x, const double* v, c
                             const double* a, const double* b, const double* vmax, const double* lo, const double* hi,
                             double* xn, double* vn) {
   const D xj = loadLanes<D>(x + j), vm = loadLanes<D>(vmax + j);
-  D vj = w * loadLanes<D>(v + j) + loadLanes<D>(a + j) * (loadLanes<D>(pb + j) - xj) + loadLanes<D>(b + j) * (loadLanes<D>(g + j) - xj);
+  D vj = w * loadLanes<D>(v + j) + loadLanes<D>(a + j) * (loadLanes<D>(pb + j) - xj) +
+         loadLanes<D>(b + j) * (loadLanes<D>(g + j) - xj);
   vj = minOf(maxOf(vj, D{} - vm), vm);
   const D free = xj + vj;  // Eq. 10
   // Absorbing walls: stop at the bound and drop the velocity (blends, not branches: which

@@ -72,10 +72,10 @@ double polynomialMutation(double y, double lb, double ub, double eta_m, double u
 // nonzero, the children swapped where `coin` is nonzero, then each child's variable mutated
 // where its draw v1 / v2 is below p_m. `lanes` is the vector width (1, 2, or 4 on CPUs with
 // AVX2); every width gives the same children bit for bit. The solver uses gaWidestLanes().
-void gaBreed(const GaParams& params, const Eigen::VectorXd& lb, const Eigen::VectorXd& ub, const Eigen::MatrixXd& parents1,
-             const Eigen::MatrixXd& parents2, const Eigen::MatrixXd& sbx_u, const Eigen::MatrixXd& crossed,
-             const Eigen::MatrixXd& coin, const Eigen::MatrixXd& v1, const Eigen::MatrixXd& v2, Eigen::MatrixXd& children1,
-             Eigen::MatrixXd& children2, int lanes);
+void gaBreed(const GaParams& params, const Eigen::VectorXd& lb, const Eigen::VectorXd& ub,
+             const Eigen::MatrixXd& parents1, const Eigen::MatrixXd& parents2, const Eigen::MatrixXd& sbx_u,
+             const Eigen::MatrixXd& crossed, const Eigen::MatrixXd& coin, const Eigen::MatrixXd& v1,
+             const Eigen::MatrixXd& v2, Eigen::MatrixXd& children1, Eigen::MatrixXd& children2, int lanes);
 int gaWidestLanes();
 
 }  // namespace detail
