@@ -377,6 +377,21 @@ void debSbx(double y1, double y2, double lb, double ub, double eta, double u, do
   c2 = std::min(std::max(c2, lb), ub);
 }
 
+// Uniforms in [0, 1) from splitmix64: inputs for the operator oracles, independent of arcik's Rng.
+class SplitMix {
+ public:
+  explicit SplitMix(std::uint64_t seed) : state_(seed) {}
+  double operator()() {
+    std::uint64_t z = (state_ += 0x9e3779b97f4a7c15ULL);
+    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
+    z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
+    return static_cast<double>((z ^ (z >> 31)) >> 11) * 0x1.0p-53;
+  }
+
+ private:
+  std::uint64_t state_;
+};
+
 double debMutation(double y, double lb, double ub, double eta, double u) {
   const double mut_pow = 1.0 / (eta + 1.0), range = ub - lb;
   double dq;
@@ -393,13 +408,7 @@ double debMutation(double y, double lb, double ub, double eta, double u) {
 }  // namespace
 
 TEST_CASE("GA operators equal Deb's reference formulas", "[solver][ga]") {
-  std::uint64_t state = 12345;
-  auto uniform = [&state] {  // splitmix64
-    std::uint64_t z = (state += 0x9e3779b97f4a7c15ULL);
-    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
-    z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
-    return static_cast<double>((z ^ (z >> 31)) >> 11) * 0x1.0p-53;
-  };
+  SplitMix uniform(12345);
   // The defaults (integer eta + 1: squaring and sqrt/cbrt), other integers and a fraction
   // (std::pow), on the preset's bounds and on a lopsided interval.
   for (const double eta : {0.0, 1.0, 2.0, 3.0, 15.0, 20.0, 100.0, 200.0, 2.5}) {
@@ -435,13 +444,7 @@ TEST_CASE("GA operators equal Deb's reference formulas", "[solver][ga]") {
 }
 
 TEST_CASE("GA breeding on lanes: every width gives the same children, Deb's within rounding", "[solver][ga]") {
-  std::uint64_t state = 99;
-  auto uniform = [&state] {  // splitmix64
-    std::uint64_t z = (state += 0x9e3779b97f4a7c15ULL);
-    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
-    z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
-    return static_cast<double>((z ^ (z >> 31)) >> 11) * 0x1.0p-53;
-  };
+  SplitMix uniform(99);
   // 9 variables (lanes and a scalar tail), one of them fixed (lb == ub); parents on bounds,
   // equal genes, uncrossed variables and both coins.
   const int d = 9, pairs = 300;

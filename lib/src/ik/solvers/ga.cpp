@@ -194,6 +194,42 @@ void breed(const GaBreeding& g, int lanes) {
   }
 }
 
+// One generation's breeding storage, sized once per solve: the draws, the parents' and children's
+// columns, and the GaBreeding view of them the kernel reads.
+struct BreedingBuffers {
+  BreedingBuffers(int d, int pairs, double pm, const double* lb, const double* ub, const double* inv_range,
+                  const EtaPower& eta_c, const EtaPower& eta_m)
+      : sbx_u(cells(d, pairs)), crossed(sbx_u.size()), coin(sbx_u.size()), v1(sbx_u.size()), v2(sbx_u.size()),
+        parent1(pairs), parent2(pairs), child1(pairs), child2(pairs) {
+    view.d = d;
+    view.pairs = pairs;
+    view.lb = lb;
+    view.ub = ub;
+    view.inv_range = inv_range;
+    view.pm = pm;
+    view.inv_pm = 1.0 / pm;
+    view.eta_c = &eta_c;
+    view.eta_m = &eta_m;
+    view.parent1 = parent1.data();
+    view.parent2 = parent2.data();
+    view.child1 = child1.data();
+    view.child2 = child2.data();
+    view.sbx_u = sbx_u.data();
+    view.crossed = crossed.data();
+    view.coin = coin.data();
+    view.v1 = v1.data();
+    view.v2 = v2.data();
+  }
+  BreedingBuffers(const BreedingBuffers&) = delete;  // the view points into this object
+  BreedingBuffers& operator=(const BreedingBuffers&) = delete;
+  static std::size_t cells(int d, int pairs) { return static_cast<std::size_t>(pairs) * static_cast<std::size_t>(d); }
+
+  std::vector<double> sbx_u, crossed, coin, v1, v2;
+  std::vector<const double*> parent1, parent2;
+  std::vector<double*> child1, child2;
+  GaBreeding view;
+};
+
 }  // namespace
 
 namespace detail {
@@ -215,40 +251,28 @@ void gaBreed(const GaParams& params, const Eigen::VectorXd& lb, const Eigen::Vec
              const Eigen::MatrixXd& v2, Eigen::MatrixXd& children1, Eigen::MatrixXd& children2, int lanes) {
   params.validate();
   const int d = static_cast<int>(lb.size()), pairs = static_cast<int>(parents1.cols());
+  if (ub.size() != d) throw ParameterError("gaBreed", "lb and ub must have the same size");
   for (const Eigen::MatrixXd* m : {&parents1, &parents2, &sbx_u, &crossed, &coin, &v1, &v2})
     if (m->rows() != d || m->cols() != pairs) throw ParameterError("gaBreed", "every matrix must be dim x pairs");
   const EtaPower eta_c(params.eta_c), eta_m(params.eta_m);
   const Eigen::VectorXd inv_range = (ub - lb).cwiseInverse();
+  const double pm = params.mutation_probability > 0.0 ? params.mutation_probability : 1.0 / d;
+  BreedingBuffers b(d, pairs, pm, lb.data(), ub.data(), inv_range.data(), eta_c, eta_m);
+  auto copy = [](const Eigen::MatrixXd& from, std::vector<double>& to) { std::copy_n(from.data(), from.size(), to.data()); };
+  copy(sbx_u, b.sbx_u);
+  copy(crossed, b.crossed);
+  copy(coin, b.coin);
+  copy(v1, b.v1);
+  copy(v2, b.v2);
   children1.resize(d, pairs);
   children2.resize(d, pairs);
-  std::vector<const double*> p1(pairs), p2(pairs);
-  std::vector<double*> c1(pairs), c2(pairs);
   for (int k = 0; k < pairs; ++k) {
-    p1[k] = parents1.col(k).data();
-    p2[k] = parents2.col(k).data();
-    c1[k] = children1.col(k).data();
-    c2[k] = children2.col(k).data();
+    b.parent1[k] = parents1.col(k).data();
+    b.parent2[k] = parents2.col(k).data();
+    b.child1[k] = children1.col(k).data();
+    b.child2[k] = children2.col(k).data();
   }
-  GaBreeding g;
-  g.d = d;
-  g.pairs = pairs;
-  g.lb = lb.data();
-  g.ub = ub.data();
-  g.inv_range = inv_range.data();
-  g.pm = params.mutation_probability > 0.0 ? params.mutation_probability : 1.0 / d;
-  g.inv_pm = 1.0 / g.pm;
-  g.eta_c = &eta_c;
-  g.eta_m = &eta_m;
-  g.parent1 = p1.data();
-  g.parent2 = p2.data();
-  g.child1 = c1.data();
-  g.child2 = c2.data();
-  g.sbx_u = sbx_u.data();
-  g.crossed = crossed.data();
-  g.coin = coin.data();
-  g.v1 = v1.data();
-  g.v2 = v2.data();
-  breed(g, lanes);
+  breed(b.view, lanes);
 }
 
 // Exposed for the tests (the reference formulas as oracle).
@@ -294,34 +318,16 @@ void GaSolver::search(detail::Search& s) const {
   // A generation's pairs, their draws and their children (the second child of an odd last
   // pair goes to `spare`, unevaluated).
   const int pairs = (n - elites + 1) / 2;
-  const std::size_t cells = static_cast<std::size_t>(pairs) * d;
-  std::vector<double> sbx_u(cells), crossed(cells), coin(cells), v1(cells), v2(cells), spare(d);
-  std::vector<const double*> parent1(pairs), parent2(pairs);
-  std::vector<double*> child1(pairs), child2(pairs);
-  GaBreeding g;
-  g.d = d;
-  g.pairs = pairs;
-  g.lb = s.lower().data();
-  g.ub = s.upper().data();
-  g.inv_range = inv_range.data();
-  g.pm = pm;
-  g.inv_pm = 1.0 / pm;
-  g.eta_c = &eta_c;
-  g.eta_m = &eta_m;
-  g.parent1 = parent1.data();
-  g.parent2 = parent2.data();
-  g.child1 = child1.data();
-  g.child2 = child2.data();
-  g.sbx_u = sbx_u.data();
-  g.crossed = crossed.data();
-  g.coin = coin.data();
-  g.v1 = v1.data();
-  g.v2 = v2.data();
-  for (int p = 0; p < pairs; ++p) {
-    const int i = elites + 2 * p;
-    child1[p] = next.col(i).data();
-    child2[p] = i + 1 < n ? next.col(i + 1).data() : spare.data();
-  }
+  std::vector<double> spare(d);
+  BreedingBuffers breeding(d, pairs, pm, s.lower().data(), s.upper().data(), inv_range.data(), eta_c, eta_m);
+  auto pointChildren = [&] {  // at `next`, whose storage the generations swap
+    for (int p = 0; p < pairs; ++p) {
+      const int i = elites + 2 * p;
+      breeding.child1[p] = next.col(i).data();
+      breeding.child2[p] = i + 1 < n ? next.col(i + 1).data() : spare.data();
+    }
+  };
+  pointChildren();
   const int lanes = detail::gaWidestLanes();
 
   while (s.nextIteration()) {
@@ -335,35 +341,26 @@ void GaSolver::search(detail::Search& s) const {
     }
     // Selection and every draw, pair by pair, in a fixed order; then the operators on lanes.
     for (int p = 0; p < pairs; ++p) {
-      parent1[p] = pop.col(tournament()).data();
-      parent2[p] = pop.col(tournament()).data();
-      double* const at_u = sbx_u.data() + static_cast<std::ptrdiff_t>(p) * d;
-      double* const at_x = crossed.data() + (at_u - sbx_u.data());
-      double* const at_c = coin.data() + (at_u - sbx_u.data());
+      breeding.parent1[p] = pop.col(tournament()).data();
+      breeding.parent2[p] = pop.col(tournament()).data();
+      const std::ptrdiff_t at = static_cast<std::ptrdiff_t>(p) * d;
       const bool cross = rng.uniform() < params_.crossover_probability;
       std::uint64_t bits = 0;
       for (int j = 0; j < d; ++j) {
-        at_x[j] = cross && (every_variable || rng.uniform() < px) ? 1.0 : 0.0;
-        at_u[j] = cross ? rng.uniform() : 0.5;
+        breeding.crossed[at + j] = cross && (every_variable || rng.uniform() < px) ? 1.0 : 0.0;
+        breeding.sbx_u[at + j] = cross ? rng.uniform() : 0.5;
         if (j % 64 == 0) bits = rng.next();  // the fair coins: one bit each
-        at_c[j] = static_cast<double>((bits >> (j % 64)) & 1);
+        breeding.coin[at + j] = static_cast<double>((bits >> (j % 64)) & 1);
       }
-      double* const at_v1 = v1.data() + (at_u - sbx_u.data());
-      double* const at_v2 = v2.data() + (at_u - sbx_u.data());
-      for (int j = 0; j < d; ++j) at_v1[j] = rng.uniform();
-      for (int j = 0; j < d; ++j) at_v2[j] = rng.uniform();
+      for (int j = 0; j < d; ++j) breeding.v1[at + j] = rng.uniform();
+      for (int j = 0; j < d; ++j) breeding.v2[at + j] = rng.uniform();
     }
-    breed(g, lanes);
+    breed(breeding.view, lanes);
     // Breeding reads only the parents' fitness, so the children are evaluated as one batch.
     if (n > elites) s.evaluateBatch(next.rightCols(n - elites), next_fit.tail(n - elites));
     pop.swap(next);
     fit.swap(next_fit);
-    // The child pointers follow the swapped storage.
-    for (int p = 0; p < pairs; ++p) {
-      const int i = elites + 2 * p;
-      child1[p] = next.col(i).data();
-      child2[p] = i + 1 < n ? next.col(i + 1).data() : spare.data();
-    }
+    pointChildren();
   }
 }
 
