@@ -38,7 +38,7 @@ set_property(CACHE ARCIK_WITH_PAGMO PROPERTY STRINGS AUTO ON OFF)
 add_executable(arcik_bench
   arcik_bench/main.cpp arcik_bench/harness.cpp arcik_bench/fk.cpp arcik_bench/solvers.cpp
   arcik_bench/random_targets.cpp arcik_bench/collision.cpp arcik_bench/batch_threads.cpp)
-target_link_libraries(arcik_bench PRIVATE arcik::arcik CLI11::CLI11)
+target_link_libraries(arcik_bench PRIVATE arcik::arcik CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_compile_options(arcik_bench PRIVATE -Wall -Wextra -Wpedantic)
 string(TOUPPER "${CMAKE_BUILD_TYPE}" ARCIK_BUILD_TYPE_UPPER)
 if(ARCIK_NATIVE)

@@ -115,6 +115,9 @@ void runForwardKinematics(Context& ctx) {
   t.row({"tipPositions, batch of 20 (a population)", duration(m[2]), fmt("%.2fx", m[0] / m[2])});
   t.row({"tipPositions, batch of 1000", duration(m[3]), fmt("%.2fx", m[0] / m[3])});
   emit(t.markdown() + "\n");
+  const char* labels[] = {"4x4 chain (baseline)", "tipPosition", "tipPositions, 20", "tipPositions, 1000",
+                          "hand-tuned 4x4"};
+  for (int i : {0, 4, 1, 2, 3}) ctx.record["fk"].push_back({{"name", labels[i]}, {"ns_per_tip", m[i]}});
   ctx.target("tip FK >= 4x faster than the 4x4 chain", fmt("%.2fx", m[0] / m[1]), m[0] / m[1] >= 4.0);
   ctx.target("batched FK >= 10x faster per configuration (batch of 20 / of 1000)",
              fmt("%.2fx", m[0] / m[2]) + " / " + fmt("%.2fx", m[0] / m[3]), m[0] / m[2] >= 10.0);

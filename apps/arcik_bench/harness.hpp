@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cstdint>
 #include <functional>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
@@ -23,6 +24,8 @@ struct Context {
   void target(std::string what, std::string measured, bool met) {
     targets.push_back({std::move(what), std::move(measured), met});
   }
+  // The sections' figures as numbers (times in ns), for --json and scripts/plot_bench.py.
+  nlohmann::json record = nlohmann::json::object();
 };
 
 inline double nowNs() {

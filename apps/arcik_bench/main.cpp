@@ -1,6 +1,7 @@
 // arcik_bench: the performance figures of docs/performance.md in one run (issue 5).
 //   arcik_bench                       # full run, markdown on stdout
 //   arcik_bench --out results.md      # also written to a file (atomically)
+//   arcik_bench --json results.json   # the figures as numbers (scripts/plot_bench.py draws them)
 //   arcik_bench --smoke               # a few iterations of every section (ctest)
 //   arcik_bench --only fk,solvers     # some sections
 #include <CLI/CLI.hpp>
@@ -47,13 +48,17 @@ std::string firstLine(const char* path, const std::string& key) {
   return "unknown";
 }
 
-std::string conditions(bool smoke) {
+std::string utcDate() {
   char date[64];
   const std::time_t now = std::time(nullptr);
   std::strftime(date, sizeof date, "%Y-%m-%d %H:%M UTC", std::gmtime(&now));
+  return date;
+}
+
+std::string conditions(bool smoke) {
   std::ostringstream s;
   s << "# arcik_bench" << (smoke ? " (smoke run: too few samples for conclusions)" : "") << "\n\n"
-    << "- date: " << date << "\n"
+    << "- date: " << utcDate() << "\n"
     << "- machine: " << firstLine("/proc/cpuinfo", "model name") << ", " << std::thread::hardware_concurrency()
     << " hardware threads\n"
     << "- load average (1, 5, 15 min) at start: " << firstLine("/proc/loadavg", "") << "\n"
@@ -83,10 +88,11 @@ int main(int argc, char** argv) {
   using namespace arcik::bench;
   CLI::App app{"arcik performance benchmarks (docs/performance.md)"};
   bool smoke = false;
-  std::string out, only;
+  std::string out, json, only;
   std::uint64_t seed = 2024;
   app.add_flag("--smoke", smoke, "a few iterations of every section, to check the program works");
   app.add_option("--out", out, "also write the markdown report to this file");
+  app.add_option("--json", json, "also write the figures as JSON to this file (for scripts/plot_bench.py)");
   app.add_option("--only", only, "comma-separated sections to run (fk, pagmo, solvers, random, collision, threads)");
   app.add_option("--seed", seed, "seed of the random configurations and targets");
   CLI11_PARSE(app, argc, argv);
@@ -107,6 +113,15 @@ int main(int argc, char** argv) {
     for (const auto& target : ctx.targets) t.row({target.what, target.measured, target.met ? "yes" : "**no**"});
     emit("## Targets\n\n" + t.markdown() + "\n- load average at the end: " + firstLine("/proc/loadavg", "") + "\n");
     if (!out.empty()) arcik::writeFileAtomically(out, g_output);
+    if (!json.empty()) {
+      nlohmann::json doc = ctx.record;
+      doc["smoke"] = smoke;
+      doc["machine"] = firstLine("/proc/cpuinfo", "model name");
+      doc["date"] = utcDate();
+      for (const auto& target : ctx.targets)
+        doc["targets"].push_back({{"target", target.what}, {"measured", target.measured}, {"met", target.met}});
+      arcik::writeFileAtomically(json, doc.dump(2) + "\n");
+    }
   } catch (const std::exception& e) {
     std::fprintf(stderr, "arcik_bench: error: %s\n", e.what());
     return 1;

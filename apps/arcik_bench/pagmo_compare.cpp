@@ -94,6 +94,14 @@ void runPagmo(Context& ctx) {
     };
     row("arcik " + pair.arcik, a, fmt("%.1fx", speedup));
     row("pagmo " + pair.pagmo, p, "1.0x");
+    ctx.record["pagmo"].push_back({{"arcik", pair.arcik},
+                                   {"pagmo", pair.pagmo},
+                                   {"arcik_median_time_ns", median(a.times)},
+                                   {"pagmo_median_time_ns", median(p.times)},
+                                   {"speedup", speedup},
+                                   {"speedup_target", pair.speedup_target},
+                                   {"arcik_median_error_mm", median(a.errors)},
+                                   {"pagmo_median_error_mm", median(p.errors)}});
     const bool errors_ok = median(a.errors) <= median(p.errors) && percentile(a.errors, 90) <= percentile(p.errors, 90);
     ctx.target("arcik " + pair.arcik + " >= " + fmt("%.0f", pair.speedup_target) + "x faster than pagmo " + pair.pagmo +
                    ", errors (median and p90) at least as small",

@@ -40,11 +40,18 @@ void runSolvers(Context& ctx) {
     t.row({names[i], duration(tm), duration(percentile(times[i], 90)), fmt("%.0f", ev), duration(tm / ev),
            fmt("%.2fx", overhead), fmt("%.3g", median(errors[i]))});
     const bool paper = names[i] == "abc" || names[i] == "aco" || names[i] == "ba" || names[i] == "ga" || names[i] == "pso";
+    ctx.record["solvers"].push_back({{"name", names[i]},
+                                     {"median_time_ns", tm},
+                                     {"evaluations", ev},
+                                     {"overhead", overhead},
+                                     {"median_error_mm", median(errors[i])},
+                                     {"paper", paper}});
     if (paper)
       ctx.target(names[i] + ": time per solve <= 1.5 x (evaluations x batched-FK cost)", fmt("%.2fx", overhead),
                  overhead <= 1.5);
   }
   emit(t.markdown() + "\n");
+  ctx.record["fk_batched_ns"] = ctx.fk_batched_ns;
 }
 
 }  // namespace arcik::bench

@@ -1,0 +1,154 @@
+#!/usr/bin/python3
+"""The figure of docs/performance.md: arcik_bench's results at a glance.
+
+Reads the JSON that `arcik_bench --json FILE` writes and draws one PNG with three panels:
+  1. tip FK: time per tip of each FK variant (log scale), speed-up over the 4x4 chain;
+  2. the paper's five solvers at the paper's budget: time per evaluation split into the batched
+     FK's cost and the algorithm's own work, against the issue's 1.5 x FK target;
+  3. side by side with pagmo2 (when the run had it): median time per solve, speed-up labels.
+
+Usage: plot_bench.py RESULTS.json OUT.png [--quiet]
+Needs only Debian's python3-matplotlib; run it with /usr/bin/python3.
+Exit codes: 0 figure written, 1 unreadable or incomplete data, 2 usage, 3 matplotlib missing.
+"""
+
+import argparse
+import json
+import os
+import sys
+import tempfile
+
+PROG = "plot_bench"
+
+
+def fail(message, code=1):
+    print(f"{PROG}: error: {message}", file=sys.stderr)
+    sys.exit(code)
+
+
+try:
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+except ImportError:
+    fail("matplotlib is missing: install Debian's python3-matplotlib and run with /usr/bin/python3", 3)
+
+
+def load(path):
+    try:
+        with open(path, encoding="utf-8") as f:
+            data = json.load(f)
+    except (OSError, ValueError) as e:
+        fail(f"{path}: {e}")
+    for key in ("fk", "solvers", "fk_batched_ns"):
+        if key not in data:
+            fail(f"{path}: no '{key}' (run arcik_bench with its fk and solvers sections)")
+    return data
+
+
+def label_time(ns):
+    if ns >= 1e6:
+        return f"{ns / 1e6:.3g} ms"
+    if ns >= 1e3:
+        return f"{ns / 1e3:.3g} us"
+    return f"{ns:.3g} ns"
+
+
+def panel_fk(ax, fk):
+    names = [row["name"] for row in fk]
+    times = [row["ns_per_tip"] for row in fk]
+    base = times[0]
+    y = list(range(len(names)))[::-1]
+    ax.barh(y, times, color=["#999999"] + ["#1f77b4"] * (len(times) - 1))
+    ax.set_xscale("log")
+    ax.set_yticks(y)
+    ax.set_yticklabels(names)
+    for yi, t in zip(y, times):
+        ax.text(t * 1.08, yi, f"{label_time(t)}  ({base / t:.1f}x)", va="center", fontsize=8)
+    ax.set_xlim(min(times) / 2, base * 8)
+    ax.set_xlabel("time per tip (log scale)")
+    ax.set_title("Tip forward kinematics")
+
+
+def panel_solvers(ax, solvers, fk_ns):
+    paper = [row for row in solvers if row.get("paper")]
+    if not paper:
+        fail("no paper solver in the results")
+    names = [row["name"] for row in paper]
+    per_eval = [row["median_time_ns"] / row["evaluations"] for row in paper]
+    own = [max(t - fk_ns, 0.0) for t in per_eval]
+    x = range(len(names))
+    ax.bar(x, [fk_ns] * len(names), color="#999999", label=f"batched FK ({fk_ns:.3g} ns)")
+    ax.bar(x, own, bottom=[fk_ns] * len(names), color="#ff7f0e", label="the algorithm's own work")
+    ax.axhline(1.5 * fk_ns, color="k", linestyle="--", linewidth=1, label="target: 1.5 x FK")
+    for xi, t, row in zip(x, per_eval, paper):
+        ax.text(xi, t * 1.02, f"{row['overhead']:.1f}x", ha="center", va="bottom", fontsize=8)
+    ax.set_xticks(list(x))
+    ax.set_xticklabels(names)
+    ax.set_ylabel("time per evaluation (ns)")
+    ax.set_ylim(0, max(per_eval) * 1.4)  # room for the legend above the bars
+    ax.set_title("Paper's solvers, 20 x 80 budget (label: overhead)")
+    ax.legend(fontsize=7, loc="upper center", ncol=2)
+
+
+def panel_pagmo(ax, pagmo):
+    names = [f"{row['arcik']}\nvs {row['pagmo']}" for row in pagmo]
+    arcik = [row["arcik_median_time_ns"] / 1e3 for row in pagmo]
+    theirs = [row["pagmo_median_time_ns"] / 1e3 for row in pagmo]
+    x = range(len(names))
+    width = 0.38
+    ax.bar([xi - width / 2 for xi in x], arcik, width, color="#1f77b4", label="arcik")
+    ax.bar([xi + width / 2 for xi in x], theirs, width, color="#999999", label="pagmo2")
+    ax.set_yscale("log")
+    for xi, row, a in zip(x, pagmo, arcik):
+        met = row["speedup"] >= row["speedup_target"]
+        ax.text(xi - width / 2, a * 1.15, f"{row['speedup']:.1f}x", ha="center", va="bottom", fontsize=8,
+                color="k" if met else "#d62728")
+    ax.set_xticks(list(x))
+    ax.set_xticklabels(names, fontsize=8)
+    ax.set_ylabel("median time per solve (us, log scale)")
+    ax.set_ylim(min(arcik) / 3, max(theirs) * 4)
+    ax.set_title("Side by side with pagmo2 (red: < target)")
+    ax.legend(fontsize=8, loc="upper left")
+
+
+def save(fig, path, quiet):
+    directory = os.path.dirname(os.path.abspath(path))
+    os.makedirs(directory, exist_ok=True)
+    # Written completely or not at all: a temporary file in the same directory, then renamed.
+    fd, tmp = tempfile.mkstemp(prefix="." + os.path.basename(path) + ".", suffix=".tmp", dir=directory)
+    try:
+        with os.fdopen(fd, "wb") as f:
+            fig.savefig(f, format="png", dpi=130)
+        os.replace(tmp, path)
+    except BaseException:
+        if os.path.exists(tmp):
+            os.unlink(tmp)
+        raise
+    if not quiet:
+        print(f"{PROG}: wrote {path}")
+
+
+def main():
+    parser = argparse.ArgumentParser(prog=PROG, description="Draw arcik_bench's JSON results.")
+    parser.add_argument("results", help="the JSON written by arcik_bench --json")
+    parser.add_argument("out", help="the PNG to write")
+    parser.add_argument("--quiet", action="store_true", help="print nothing on success")
+    args = parser.parse_args()
+    data = load(args.results)
+    pagmo = data.get("pagmo", [])
+    panels = 3 if pagmo else 2
+    fig, axes = plt.subplots(1, panels, figsize=(5.2 * panels, 4.2))
+    panel_fk(axes[0], data["fk"])
+    panel_solvers(axes[1], data["solvers"], data["fk_batched_ns"])
+    if pagmo:
+        panel_pagmo(axes[2], pagmo)
+    note = " (smoke run: too few samples for conclusions)" if data.get("smoke") else ""
+    fig.suptitle(f"arcik_bench, {data.get('machine', '?')}, {data.get('date', '?')}{note}", fontsize=10)
+    fig.tight_layout()
+    save(fig, args.out, args.quiet)
+
+
+if __name__ == "__main__":
+    main()
