@@ -4,8 +4,10 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <optional>
 #include <ompl/base/PlannerTerminationCondition.h>
+#include <ompl/base/objectives/PathLengthOptimizationObjective.h>
 #include <ompl/base/ProblemDefinition.h>
 #include <ompl/base/ScopedState.h>
 #include <ompl/base/goals/GoalState.h>
@@ -180,6 +182,15 @@ PlanResult MotionPlanner::plan(const Eigen::VectorXd& start, const ob::GoalPtr& 
   toState(start, s.get());
   pdef->addStartState(s);
   pdef->setGoal(goal);
+  if (options_.stop_at_first_solution) {
+    // Asymptotically optimal planners (RRT*, BIT*, ...) hand their path over only when they stop,
+    // so the exact-solution condition below never fires for them; they stop by themselves once the
+    // objective is satisfied, which any path is under an infinite cost threshold. Without this,
+    // RRT* used its whole time limit on every query.
+    auto objective = std::make_shared<ob::PathLengthOptimizationObjective>(si_);
+    objective->setCostThreshold(ob::Cost(std::numeric_limits<double>::infinity()));
+    pdef->setOptimizationObjective(objective);
+  }
   ob::PlannerPtr planner = makePlanner(options_.planner, si_);
   planner->setProblemDefinition(pdef);
   planner->setup();
