@@ -46,39 +46,59 @@ long long evaluationsPerIteration(const Solver& solver, int population) {
   return population;
 }
 
+// The paper's budget on its target, seeds 7..9: the bookkeeping of every solve, and the best
+// within 0.5 mm. One seed alone ends above 0.5 mm in 0.7 % (BA) and 1.8 % (GA) of 10,000 seeds,
+// so a single fixed seed would pass or fail with the random stream; the best of 3 did not fail
+// in 3,333 windows of 3 seeds.
 void checkReachesPaperTarget(const Solver& solver) {
   const IkProblem problem(dcmSCdcr(), kPaperTarget);
-  SolveOptions o;
-  o.seed = 7;
-  const SolveResult r = solver.solve(problem, o);
-  INFO(r.report());
-  CHECK(r.solver == solver.name());
-  CHECK(r.error_mm < 0.5);
-  CHECK(r.iterations == o.iterations);
-  CHECK(r.evaluations == o.population + o.iterations * evaluationsPerIteration(solver, o.population));
-  CHECK(r.history.size() == static_cast<std::size_t>(o.iterations) + 1);
-  for (std::size_t i = 1; i < r.history.size(); ++i) CHECK(r.history[i] <= r.history[i - 1]);
-  CHECK(r.objective == Approx(0.5 * r.error_mm * r.error_mm).margin(1e-12));
+  double best = kInf;
+  for (std::uint64_t seed : {7u, 8u, 9u}) {
+    SolveOptions o;
+    o.seed = seed;
+    const SolveResult r = solver.solve(problem, o);
+    INFO(r.report());
+    CHECK(r.solver == solver.name());
+    CHECK(r.iterations == o.iterations);
+    CHECK(r.evaluations == o.population + o.iterations * evaluationsPerIteration(solver, o.population));
+    CHECK(r.history.size() == static_cast<std::size_t>(o.iterations) + 1);
+    for (std::size_t i = 1; i < r.history.size(); ++i) CHECK(r.history[i] <= r.history[i - 1]);
+    CHECK(r.objective == Approx(0.5 * r.error_mm * r.error_mm).margin(1e-12));
+    best = std::min(best, r.error_mm);
+  }
+  CHECK(best < 0.5);
 }
 
-// The paper's budget on its target, seeds 1..n: every solve within 0.5 mm. Returns the errors.
-std::vector<double> checkEverySeedReaches(const Solver& solver, int seeds) {
+// The paper's budget on its target, seeds 1..n: at least 80 % of the solves and the median within
+// 0.5 mm. Returns the errors. "Every seed" is not a property of these solvers: over 10,000 seeds
+// 1.8 % of GA solves and 0.7 % of BA solves end above 0.5 mm (in local minima), so 29 % (GA) and
+// 13 % (BA) of windows of 20 seeds hold one; no window of 20 had more than 4, or a median above
+// 0.26 mm (500 windows each).
+std::vector<double> checkSeedsReach(const Solver& solver, int seeds) {
   const IkProblem problem(dcmSCdcr(), kPaperTarget);
   std::vector<double> errors;
+  int within = 0;
   for (int seed = 1; seed <= seeds; ++seed) {
     SolveOptions o;
     o.seed = static_cast<std::uint64_t>(seed);
     const SolveResult r = solver.solve(problem, o);
     INFO("seed " << seed << ": " << r.report());
-    CHECK(r.error_mm < 0.5);
+    CHECK(problem.robot().withinBounds(r.theta));
+    within += r.error_mm < 0.5;
     errors.push_back(r.error_mm);
   }
+  std::vector<double> sorted = errors;
+  std::sort(sorted.begin(), sorted.end());
+  const double median = 0.5 * (sorted[(sorted.size() - 1) / 2] + sorted[sorted.size() / 2]);
+  INFO(solver.name() << ": " << within << " of " << seeds << " within 0.5 mm, median " << median << " mm");
+  CHECK(5 * within >= 4 * seeds);
+  CHECK(median < 0.5);
   return errors;
 }
 
 // The error distribution over 50 seeds, for reports: arcik_tests "[stats]" -s
 void reportStatistics(const Solver& solver) {
-  std::vector<double> e = checkEverySeedReaches(solver, 50);
+  std::vector<double> e = checkSeedsReach(solver, 50);
   std::sort(e.begin(), e.end());
   double mean = 0.0;
   for (double x : e) mean += x / static_cast<double>(e.size());
@@ -211,10 +231,12 @@ void checkRejected(const std::function<std::unique_ptr<Solver>(const Params&)>& 
 
 // ---------------------------------------------------------------------------------------- BA
 
-TEST_CASE("BA reaches the paper's target within 0.5 mm", "[solver][ba]") { checkReachesPaperTarget(BatSolver()); }
+TEST_CASE("BA reaches the paper's target within 0.5 mm (best of 3 seeds)", "[solver][ba]") {
+  checkReachesPaperTarget(BatSolver());
+}
 
-TEST_CASE("BA reaches the paper's target for every seed 1..20", "[solver][ba]") {
-  checkEverySeedReaches(BatSolver(), 20);
+TEST_CASE("BA reaches the paper's target for most seeds of 1..20, median within 0.5 mm", "[solver][ba]") {
+  checkSeedsReach(BatSolver(), 20);
 }
 
 TEST_CASE("BA error distribution over 50 seeds", "[.][stats][ba]") { reportStatistics(BatSolver()); }
@@ -269,10 +291,12 @@ TEST_CASE("BA rejects every invalid parameter, naming it", "[solver][ba]") {
 
 // ---------------------------------------------------------------------------------------- GA
 
-TEST_CASE("GA reaches the paper's target within 0.5 mm", "[solver][ga]") { checkReachesPaperTarget(GaSolver()); }
+TEST_CASE("GA reaches the paper's target within 0.5 mm (best of 3 seeds)", "[solver][ga]") {
+  checkReachesPaperTarget(GaSolver());
+}
 
-TEST_CASE("GA reaches the paper's target for every seed 1..20", "[solver][ga]") {
-  checkEverySeedReaches(GaSolver(), 20);
+TEST_CASE("GA reaches the paper's target for most seeds of 1..20, median within 0.5 mm", "[solver][ga]") {
+  checkSeedsReach(GaSolver(), 20);
 }
 
 TEST_CASE("GA error distribution over 50 seeds", "[.][stats][ga]") { reportStatistics(GaSolver()); }

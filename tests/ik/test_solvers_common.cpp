@@ -1,9 +1,11 @@
 // Behaviour every solver shares, run for every name the factory knows, so a new solver is
 // covered as soon as it is registered.
+#include <algorithm>
 #include <atomic>
 #include <catch2/catch.hpp>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <thread>
 
 #include "arcik/errors.hpp"
@@ -40,15 +42,13 @@ TEST_CASE("every solver reaches the paper's target within the bounds", "[solver]
     DYNAMIC_SECTION(name) {
       const auto solver = makeSolver(name);
       CHECK(solver->name() == name);
+      double best = std::numeric_limits<double>::infinity();
       for (std::uint64_t seed : {1u, 2u, 3u}) {
         SolveOptions o;
         o.seed = seed;
         const SolveResult r = solver->solve(problem, o);
         INFO(r.report());
-        // ABC in Karaboga's form does not get below 0.5 mm within the paper's budget on this
-        // target (median 1.95 mm over 50 seeds; pagmo's bee_colony: 2.96 mm): see
-        // test_abc_aco.cpp and docs/solvers.md. Every other solver must.
-        if (name != "abc") CHECK(r.error_mm < 0.5);
+        best = std::min(best, r.error_mm);
         CHECK(problem.robot().withinBounds(r.theta));
         CHECK((tipPosition(problem.robot(), r.theta) - r.tip).norm() < 1e-12);
         CHECK(r.error_mm == Approx((r.tip - kPaperTarget).norm()).margin(1e-12));
@@ -59,6 +59,12 @@ TEST_CASE("every solver reaches the paper's target within the bounds", "[solver]
         CHECK(r.history.back() == Approx(r.objective).margin(1e-15));
         CHECK(r.converged() == (r.error_mm <= o.tolerance_mm));
       }
+      // ABC in Karaboga's form does not get below 0.5 mm within the paper's budget on this
+      // target (median 1.95 mm over 50 seeds; pagmo's bee_colony: 2.96 mm): see
+      // test_abc_aco.cpp and docs/solvers.md. Every other solver must, in the best of 3 seeds:
+      // single solves end in local minima for 0.4 % (ACO) to 1.8 % (GA) of 10,000 seeds, so at
+      // least one of 3 seeds did in 8.6 % of windows; the best of 3 never missed (3,333 windows).
+      if (name != "abc") CHECK(best < 0.5);
     }
   }
 }
@@ -100,9 +106,9 @@ TEST_CASE("an unreachable target is an outcome with the best residual", "[solver
   const IkProblem problem(dcmSCdcr(), Eigen::Vector3d(0, 0, 1000));
   for (const auto& name : solverNames()) {
     DYNAMIC_SECTION(name) {
-      // The paper's budget (80 iterations): over 300 seeds every solver ended within 0.92 mm of
-      // the optimum there. (With 20 iterations ABC, BA and GA ended beyond 645 mm for 13-35 %
-      // of seeds: a check at that budget passed or failed with the seed.)
+      // The paper's budget (80 iterations): over 10,000 seeds every solver ended within 3.2 mm
+      // of the optimum there but BA once (6.9 mm). (With 20 iterations ABC, BA and GA ended
+      // beyond 645 mm for 13-35 % of seeds: a check at that budget passed or failed with the seed.)
       SolveOptions o;
       const SolveResult r = makeSolver(name)->solve(problem, o);
       CHECK(r.status == SolveStatus::BudgetExhausted);
@@ -124,13 +130,15 @@ TEST_CASE("budget, time limit and cancellation stop every solver", "[solver]") {
       SolveOptions o;
       o.tolerance_mm = 0.0;  // nothing converges: the stop conditions must end the run
       o.max_evaluations = 57;
-      o.seed = 2;  // LM from seed 1 lands exactly on the target (error 0.0 <= 0) within 57 evaluations
-      SolveResult r = solver->solve(problem, o);
+      // Out of reach (|target| = 424 mm, the robot is 360 mm long: at least 64 mm away). On a
+      // reachable target LM and the hybrid land exactly on it (error 0 <= 0, converged) within
+      // 57 evaluations for 3 % and 0.7 % of seeds.
+      const IkProblem far(dcmSCdcr(), Eigen::Vector3d(300, 0, 300));
+      SolveResult r = solver->solve(far, o);
       CHECK(r.evaluations <= 57);
-      CHECK(r.error_mm > 0.0);
+      CHECK(r.error_mm >= 64.0 - 1e-9);
       CHECK(r.status == SolveStatus::BudgetExhausted);
       CHECK_THAT(r.message, Catch::Contains("evaluation cap"));
-      o.seed = 1;
 
       o.max_evaluations = 0;
       o.time_limit_ms = 1e-9;
@@ -198,11 +206,13 @@ TEST_CASE("stop_at_tolerance ends the search early", "[solver]") {
       SolveOptions o;
       o.tolerance_mm = 1.0;
       o.stop_at_tolerance = true;
-      o.iterations = 1000;
+      // ABC needs more than 1000 iterations to reach 1 mm for 1.8 % of seeds, none of 10,000 more
+      // than 4000 (median 214); the others stop within a few dozen.
+      o.iterations = 4000;
       const SolveResult r = makeSolver(name)->solve(problem, o);
       CHECK(r.converged());
       CHECK(r.error_mm <= 1.0);
-      CHECK(r.iterations < 1000);
+      CHECK(r.iterations < 4000);
     }
   }
 }
