@@ -156,8 +156,10 @@ TEST_CASE("experiment 3: unpenalised random PSO solutions include collisions, co
     if (!r.result.collision_free) CHECK(dense < 0.5);
   }
   INFO("colliding: " << colliding << " by the checker, " << colliding_dense << " by dense sampling");
-  CHECK(colliding_dense >= 3);  // 20 runs at seed 1: 8 collide (40%, as 20 of the 50 of docs/experiments.md)
-  CHECK(colliding_dense <= 17);  // and not all: the experiment needs both kinds
+  // The experiment needs both kinds: 20 runs at seed 1 give 5 colliding; over 1,000 base seeds
+  // the count ranged from 2 to 16 (docs/experiments.md: 20 of 50).
+  CHECK(colliding_dense >= 1);
+  CHECK(colliding_dense <= 19);
 }
 
 TEST_CASE("experiment 3: every penalised solution is collision-free, confirmed by dense sampling",

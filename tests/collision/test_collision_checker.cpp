@@ -27,8 +27,23 @@ TEST_CASE("checker clearance matches brute force from dense backbone points to s
   const double r = 4.0;
   const Robot robot = dcmSCdcr(r);
   detail::Rng rng(21);
+  std::vector<Eigen::VectorXd> configs;
+  for (int t = 0; t < 60; ++t) configs.push_back(randomConfig(robot, rng));
+  // Random spheres clear of the base (one there would touch every configuration), and a small
+  // one on the last quarter of the backbone of every 8th configuration, so both colliding and
+  // free configurations are compared whatever the seed (random spheres alone gave 4 colliding
+  // configurations here, and 3 or fewer for 3 of 4 other seeds).
   std::vector<Obstacle> obs;
-  for (int i = 0; i < 12; ++i) obs.push_back(Obstacle::sphere(randomPoint(rng, -150, 300), rng.uniform(5, 25)));
+  while (obs.size() < 12) {
+    const Eigen::Vector3d c = randomPoint(rng, -150, 300);
+    const double radius = rng.uniform(5, 25);
+    if (c.norm() > radius + r + 20.0) obs.push_back(Obstacle::sphere(c, radius));
+  }
+  for (std::size_t t = 0; t < configs.size(); t += 8) {
+    const Matrix3X on = backbonePoints(robot, configs[t], 10);
+    const int n = static_cast<int>(on.cols());
+    obs.push_back(Obstacle::sphere(on.col(n - 1 - rng.index(n / 4)), rng.uniform(3, 6)));
+  }
   auto world = std::make_shared<CollisionWorld>(obs);
   CollisionOptions opt;
   opt.self_collision = false;
@@ -36,8 +51,7 @@ TEST_CASE("checker clearance matches brute force from dense backbone points to s
   auto scratch = checker.makeScratch();
   const double h = maxCapsuleInflation(robot, opt.capsules_per_section);
   int negative = 0;
-  for (int t = 0; t < 60; ++t) {
-    const Eigen::VectorXd q = randomConfig(robot, rng);
+  for (const Eigen::VectorXd& q : configs) {
     const Matrix3X pts = backbonePoints(robot, q, 400);  // 0.225 mm spacing
     double truth = kInfinity;
     for (int j = 0; j < pts.cols(); ++j)
@@ -53,7 +67,7 @@ TEST_CASE("checker clearance matches brute force from dense backbone points to s
     CHECK(checker.inCollision(q, scratch) == (cp.distance <= 0));
     negative += cp.distance < 0;
   }
-  CHECK(negative > 3);
+  CHECK(negative >= 8);
   CHECK(negative < 57);
 }
 

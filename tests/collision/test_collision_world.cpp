@@ -133,8 +133,24 @@ TEST_CASE("box, cylinder and mesh distances are sane", "[collision]") {
   detail::Rng rng(7);
   int penetrating = 0;
   for (int k = 0; k < 200; ++k) {
-    const Eigen::Vector3d p = pose * randomPoint(rng, -35, 35);
+    // Every 5th sample lies just outside a face (half its radius away, its stick parallel to the
+    // face), so the case of a capsule that penetrates while its axis stays outside is always
+    // exercised: random points fall in that thin band around the surface only by luck (five or
+    // fewer of 200 for 12 % of seeds).
     const double r = rng.uniform(0.5, 4);
+    Eigen::Vector3d p, offset;
+    if (k % 5 == 0) {
+      const int normal = rng.index(3), along = (normal + 1) % 3;
+      Eigen::Vector3d on_face, tangent = Eigen::Vector3d::Zero();
+      for (int i = 0; i < 3; ++i) on_face[i] = rng.uniform(-0.5 * size[i] + 6.0, 0.5 * size[i] - 6.0);
+      on_face[normal] = (rng.uniform() < 0.5 ? -1.0 : 1.0) * (0.5 * size[normal] + 0.5 * r);
+      tangent[along] = rng.uniform(-3.0, 3.0);
+      p = pose * on_face;
+      offset = pose.linear() * tangent;
+    } else {
+      p = pose * randomPoint(rng, -35, 35);
+      offset = randomPoint(rng, -6, 6);
+    }
     const Capsule ball = makeCapsule(p, p, r);
     const Eigen::Vector3d local = pose.inverse() * p;
     const double box = pointBoxSigned(local, 0.5 * size) - r;
@@ -151,7 +167,7 @@ TEST_CASE("box, cylinder and mesh distances are sane", "[collision]") {
     // A sphere (capsule of length 0) whose centre is outside: mesh and box agree, also when
     // the sphere cuts the surface.
     if (pointBoxSigned(local, 0.5 * size) > 1e-9) CHECK(w.distance(ball, 2).distance == Approx(box).margin(1e-6));
-    const Capsule stick = makeCapsule(p, p + randomPoint(rng, -6, 6), r);
+    const Capsule stick = makeCapsule(p, p + offset, r);
     const Capsule stick_axis = makeCapsule(stick.a, stick.b, 0.0);
     const double box_stick = w.distance(stick, 0).distance, axis = w.distance(stick_axis, 0).distance;
     const PairDistance mesh = w.distance(stick, 2);
@@ -176,7 +192,7 @@ TEST_CASE("box, cylinder and mesh distances are sane", "[collision]") {
       CHECK((b.on_robot - b.on_other).norm() == Approx(box).margin(1e-6));
     }
   }
-  CHECK(penetrating > 5);
+  CHECK(penetrating >= 40);  // the 40 samples built next to a face, and any random ones
 }
 
 TEST_CASE("broad phase gives the brute-force results on a 200-obstacle world", "[collision]") {
@@ -188,7 +204,10 @@ TEST_CASE("broad phase gives the brute-force results on a 200-obstacle world", "
   CHECK(w.broadPhase().depth() <= 8);
   int hits = 0;
   for (int k = 0; k < 300; ++k) {
-    const Eigen::Vector3d a = randomPoint(rng, -200, 300);
+    // Every 10th capsule starts at an obstacle's centre, so hits are certain to be compared
+    // (random capsules hit 3 or fewer of 300 for 18 % of seeds).
+    const auto pick = static_cast<std::size_t>(rng.index(static_cast<int>(obstacles.size())));
+    const Eigen::Vector3d a = k % 10 == 0 ? obstacles[pick].pose.translation() : randomPoint(rng, -200, 300);
     const Capsule c = makeCapsule(a, a + randomPoint(rng, -20, 20), rng.uniform(0, 8));
     double brute = kInfinity;
     int brute_i = -1;
@@ -221,6 +240,6 @@ TEST_CASE("broad phase gives the brute-force results on a 200-obstacle world", "
     const PairDistance cut = w.nearest(c, cutoff);
     CHECK(cut.distance == (brute < cutoff ? brute : kInfinity));
   }
-  CHECK(hits > 3);
+  CHECK(hits >= 20);
   CHECK(hits < 297);
 }

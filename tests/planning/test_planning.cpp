@@ -87,10 +87,13 @@ TEST_CASE("validity checker agrees with the collision world", "[planning][collis
   const auto& vc = static_cast<const CollisionValidityChecker&>(*mp.spaceInformation()->getStateValidityChecker());
   detail::Rng rng(3);
   auto scratch = checker->makeScratch();
-  int valid = 0, n = 300;
+  int valid = 0, n = 301;
   for (int i = 0; i < n; ++i) {
     Eigen::VectorXd q(4);
     for (int j = 0; j < 4; ++j) q[j] = rng.uniform(-2.0, 2.0);
+    // The last one through the lower sphere (module 1 bent towards +x), so an invalid state is
+    // always among them: 300 random ones were all valid for 1 of 1,000 seeds.
+    if (i == n - 1) q << 0.35, 0.0, 0.0, 0.0;
     const double c = checker->clearance(q, scratch);
     CHECK(vc.clearance(q) == Approx(std::min(c, 1e9)));
     CHECK(vc.isValid(q) == (c > mp.options().motion_tolerance_mm));

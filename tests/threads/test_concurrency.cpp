@@ -89,6 +89,17 @@ TEST_CASE("CollisionChecker queries from several threads match sequential ones",
   detail::Rng rng(99);
   std::vector<Eigen::VectorXd> qs;
   for (int i = 0; i < 64; ++i) qs.push_back(arcik::testing::randomConfig(robot, rng));
+  {
+    // And a colliding one drawn on purpose: the 64 random ones hold none for 2 % of seeds.
+    auto scratch = checker.makeScratch();
+    for (int tries = 0; tries < 10000; ++tries) {
+      const Eigen::VectorXd q = arcik::testing::randomConfig(robot, rng);
+      if (checker.inCollision(q, scratch)) {
+        qs.push_back(q);
+        break;
+      }
+    }
+  }
 
   struct Answer {
     bool collides = false;
