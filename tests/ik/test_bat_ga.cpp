@@ -503,8 +503,14 @@ TEST_CASE("GA breeding on lanes: every width gives the same children, Deb's with
       Eigen::MatrixXd b1, b2;
       detail::gaBreed(params, lb, ub, p1, p2, u, crossed, coin, v1, v2, b1, b2, lanes);
       INFO("eta_m " << eta_m << ", " << lanes << " lanes");
+#if !defined(__FMA__)
+      // Without FMA contraction every width does the same IEEE operations.
       CHECK((b1.array() == a1.array()).all());
       CHECK((b2.array() == a2.array()).all());
+#else
+      CHECK((b1 - a1).cwiseAbs().maxCoeff() <= 1e-12 * 8.0);
+      CHECK((b2 - a2).cwiseAbs().maxCoeff() <= 1e-12 * 8.0);
+#endif
     }
     double worst = 0.0;
     int mutated = 0, crossed_genes = 0;

@@ -133,7 +133,11 @@ TEST_CASE("fast log, exp and small roots agree with libm, on scalars and lanes a
   CHECK(worst_exp <= 1.0);
   CHECK(worst_root <= 1e-13);
   CHECK(worst_root_near_one <= 4.0);  // the GA's mutation roots: x >= 2^-52, so |p log x| < 0.2
-  CHECK(lanes_equal);
+#if !defined(__FMA__)
+  CHECK(lanes_equal);  // without FMA contraction scalars and lanes do the same IEEE operations
+#else
+  (void)lanes_equal;
+#endif
   // Exact points and the ends of the domain.
   CHECK(detail::logKernel(1.0) == 0.0);
   CHECK(detail::expKernel(0.0) == 1.0);

@@ -37,7 +37,6 @@ namespace {
 
 using detail::blend;
 
-
 // x^(eta + 1) and x^(1 / (eta + 1)) for x in [0, 1], the powers of SBX and polynomial mutation,
 // on scalars or lanes. For an integer eta + 1 (the defaults: 2 and 201) the power is taken by
 // repeated squaring; the small roots are sqrt / cbrt, and roots of index 5 or more (eta_m's 201)
