@@ -110,7 +110,10 @@ ARCIK_INLINE void sbxLanes(D ya, D yb, D lb, D ub, D u, const EtaPower& eta, D& 
 template <class D>
 ARCIK_INLINE D mutationLanes(D y, D lb, D ub, D inv_range, D u, const EtaPower& eta) {
   const auto low = u < 0.5;
-  const D xy = 1.0 - blend(low, y - lb, ub - y) * inv_range;
+  // At 0 for y on the far bound; not below it: with FMA contraction (ARCIK_NATIVE builds) the
+  // product with 1 / range is not rounded first, 1 - it can come out -1e-17, and a fractional
+  // power of that is NaN (the test of Deb's formulas caught it).
+  const D xy = detail::maxOf(1.0 - blend(low, y - lb, ub - y) * inv_range, D{});
   const D a = blend(low, 2.0 * u, 2.0 * (1.0 - u));
   const D b = blend(low, 1.0 - 2.0 * u, 2.0 * (u - 0.5));
   const D r = eta.root(a + b * eta.power(xy));
