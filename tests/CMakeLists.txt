@@ -84,13 +84,13 @@ endif()
 
 # The benchmark program's smoke mode (a few iterations of every section) keeps it working.
 if(TARGET arcik_bench)
-  add_test(NAME arcik_bench_smoke COMMAND arcik_bench --smoke --out ${CMAKE_BINARY_DIR}/smoke/arcik_bench.md
-                                          --json ${CMAKE_BINARY_DIR}/smoke/arcik_bench.json)
+  add_test(NAME arcik_bench_smoke COMMAND arcik_bench --smoke --out ${CMAKE_BINARY_DIR}/bench_smoke/arcik_bench.md
+                                          --json ${CMAKE_BINARY_DIR}/bench_smoke/arcik_bench.json)
   set_tests_properties(arcik_bench_smoke PROPERTIES LABELS bench TIMEOUT 300 FIXTURES_SETUP bench_smoke)
   if(ARCIK_HAVE_MATPLOTLIB EQUAL 0)
     add_test(NAME plot_bench_figure
              COMMAND ${CMAKE_COMMAND} -DPYTHON=/usr/bin/python3 -DSCRIPT=${PROJECT_SOURCE_DIR}/scripts/plot_bench.py
-                     -DRESULTS=${CMAKE_BINARY_DIR}/smoke/arcik_bench.json -DOUT=${CMAKE_BINARY_DIR}/smoke/bench.png
+                     -DRESULTS=${CMAKE_BINARY_DIR}/bench_smoke/arcik_bench.json -DOUT=${CMAKE_BINARY_DIR}/bench_smoke/bench.png
                      -P ${CMAKE_CURRENT_SOURCE_DIR}/apps/check_bench_figure.cmake)
     set_tests_properties(plot_bench_figure PROPERTIES FIXTURES_REQUIRED bench_smoke LABELS bench)
   endif()
