@@ -264,12 +264,11 @@ ARCIK_INLINE void tipBlock(const Robot& robot, const double* q, Eigen::Index str
     for (int k = 0; k < ns; ++k) {
       const int ti = robot.thetaIndex(k), pi = robot.phiIndex(k);
       for (int v = 0; v < nv; ++v) {
-        D x;
-        std::memcpy(&x, stage + ti * kBlock + v * kLanes, sizeof(D));
-        rare |= anyLane(!(detail::absolute(x) <= kQuarterMax));
+        const D th = detail::loadLanes<D>(stage + ti * kBlock + v * kLanes);
+        rare |= anyLane(!(detail::absolute(th) <= kQuarterMax));
         if (pi >= 0) {
-          std::memcpy(&x, stage + pi * kBlock + v * kLanes, sizeof(D));
-          rare |= anyLane(!(detail::absolute(x) <= detail::kSinCosReducedMax));
+          const D ph = detail::loadLanes<D>(stage + pi * kBlock + v * kLanes);
+          rare |= anyLane(!(detail::absolute(ph) <= detail::kSinCosReducedMax));
         }
       }
     }
@@ -278,7 +277,7 @@ ARCIK_INLINE void tipBlock(const Robot& robot, const double* q, Eigen::Index str
   auto variable = [&](int j, int v) {
     D x = {};
     if (staged) {
-      std::memcpy(&x, stage + j * kBlock + v * kLanes, sizeof(D));
+      x = detail::loadLanes<D>(stage + j * kBlock + v * kLanes);
     } else {
       for (int i = 0; i < kLanes && v * kLanes + i < count; ++i) x[i] = q[(v * kLanes + i) * stride + j];
     }
@@ -310,9 +309,9 @@ ARCIK_INLINE void tipBlock(const Robot& robot, const double* q, Eigen::Index str
       }
       tipStep(robot.quarterTurns(k), lg, lh, c, sn, cp, sp, vx, vy, vz);
     }
-    std::memcpy(res + v * kLanes, &vx, sizeof(D));
-    std::memcpy(res + kBlock + v * kLanes, &vy, sizeof(D));
-    std::memcpy(res + 2 * kBlock + v * kLanes, &vz, sizeof(D));
+    detail::storeLanes(res + v * kLanes, vx);
+    detail::storeLanes(res + kBlock + v * kLanes, vy);
+    detail::storeLanes(res + 2 * kBlock + v * kLanes, vz);
   }
   for (int lane = 0; lane < count; ++lane) {
     out[lane * out_stride] = res[lane];
