@@ -59,8 +59,10 @@ target_compile_options(arcik PRIVATE -Wall -Wextra -Wpedantic)
 # The batched FK (forward_kinematics.cpp) chooses between series and ratio forms by selects;
 # GCC turns those into vector blends only when it may evaluate both arms, which
 # -fno-trapping-math allows. It changes no value: arcik never reads floating-point exception flags.
+# Its AVX-512 clone must not fuse a * b + c (AVX-512F has FMA instructions, and GCC contracts by
+# default): every width then does the same IEEE operations and gives the scalar FK's bits.
 set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/lib/src/kinematics/forward_kinematics.cpp
-                            PROPERTIES COMPILE_OPTIONS -fno-trapping-math)
+                            PROPERTIES COMPILE_OPTIONS "-fno-trapping-math;-ffp-contract=off")
 # The GA's operators run on lanes (ga.cpp); GCC turns their per-lane sqrt into one vector
 # instruction only when sqrt need not set errno. arcik never reads errno.
 set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/lib/src/ik/solvers/ga.cpp

@@ -14,6 +14,7 @@
 
 #include "arcik/errors.hpp"
 #include "arcik/io/atomic_file.hpp"
+#include "arcik/kinematics/forward_kinematics.hpp"
 #include "sections.hpp"
 
 namespace arcik::bench {
@@ -65,6 +66,7 @@ std::string conditions(bool smoke) {
     << "- compiler: " << ARCIK_BENCH_COMPILER << "\n"
     << "- build: " << ARCIK_BENCH_BUILD_TYPE << ", flags `" << ARCIK_BENCH_FLAGS << "`, ARCIK_NATIVE "
     << ARCIK_BENCH_NATIVE << "\n"
+    << "- batched FK: " << arcik::detail::fkWidestLanes() << " SIMD lanes on this CPU\n"
     << "- pagmo2: "
 #ifdef ARCIK_BENCH_HAVE_PAGMO
     << "yes\n"

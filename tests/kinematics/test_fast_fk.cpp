@@ -183,12 +183,21 @@ TEST_CASE("fast sin/cos special values", "[fk][math]") {
 
 TEST_CASE("batched FK equals single FK to 1e-12", "[fk][batch]") {
   detail::Rng rng(77);
-  for (const Robot& robot : {dcmSCdcr(), mixedRobot()}) {
-    DYNAMIC_SECTION(robot.name()) {
-      for (int n : {1, 2, 7, 8, 9, 20, 333}) {
+  // Every SIMD width this CPU has (2, and 4 with AVX2, 8 with AVX-512F), then the default one.
+  std::vector<int> widths;
+  for (int lanes : {2, 4, 8})
+    if (lanes <= detail::fkWidestLanes()) widths.push_back(lanes);
+  widths.push_back(0);
+  for (const Robot& robot : {dcmSCdcr(), mixedRobot()})
+  for (int lanes : widths) {
+    DYNAMIC_SECTION(robot.name() << ", " << lanes << " lanes (0: tipPositions)") {
+      for (int n : {1, 2, 7, 8, 9, 17, 20, 33, 333}) {
         const Eigen::MatrixXd q = sampleConfigurations(robot, n, rng);
         Matrix3X tips(3, n);
-        tipPositions(robot, q, tips);
+        if (lanes == 0)
+          tipPositions(robot, q, tips);
+        else
+          detail::tipPositionsLanes(robot, q, tips, lanes);
         const Matrix3X again = tipPositions(robot, q);
         double worst = 0.0, worst_chain = 0.0;
         int identical = 0;
@@ -202,13 +211,21 @@ TEST_CASE("batched FK equals single FK to 1e-12", "[fk][batch]") {
         }
         CHECK(worst <= 1e-12);
         CHECK(worst_chain <= 1e-10);  // an independent oracle: libm and 4x4 products
-#if !defined(__FMA__)
-        // Without FMA contraction the scalar, SSE2 and AVX2 paths do the same IEEE operations.
+        // The scalar path and every width do the same IEEE operations (forward_kinematics.cpp
+        // is compiled without FMA contraction in every build).
         CHECK(identical == n);
-#endif
       }
     }
   }
+}
+
+TEST_CASE("batched FK at a width this CPU lacks, or no width, is refused", "[fk][batch]") {
+  const Robot robot = dcmSCdcr();
+  const Eigen::MatrixXd q = Eigen::MatrixXd::Zero(4, 3);
+  Matrix3X tips(3, 3);
+  CHECK_THROWS_AS(detail::tipPositionsLanes(robot, q, tips, 3), ParameterError);
+  if (detail::fkWidestLanes() < 8) CHECK_THROWS_AS(detail::tipPositionsLanes(robot, q, tips, 8), ParameterError);
+  CHECK_THROWS_AS(detail::tipPositionsLanes(robot, Eigen::MatrixXd::Zero(3, 3), tips, 2), ModelError);
 }
 
 TEST_CASE("batched FK at theta = 0 is exact and takes any column layout", "[fk][batch]") {
@@ -267,11 +284,7 @@ TEST_CASE("shape values within a few ulp of libm on both paths", "[fk][math]") {
     const double g = t == 0.0 ? 0.0 : 2.0 * std::pow(std::sin(0.5 * t), 2) / t, h = t == 0.0 ? 1.0 : std::sin(t) / t;
     const Eigen::Vector3d p = tipPosition(one, q.col(i));
     worst = std::max({worst, std::abs(p.x() - g), std::abs(p.z() - h), std::abs(p.y())});
-#if !defined(__FMA__)
     CHECK(tips.col(i) == p);  // the same IEEE operations on every path (see above)
-#else
-    CHECK((tips.col(i) - p).cwiseAbs().maxCoeff() <= 1e-15);
-#endif
   }
   CHECK(worst <= 1e-15);
 }

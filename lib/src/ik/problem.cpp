@@ -67,12 +67,15 @@ void IkProblem::positionObjectives(const Eigen::Ref<const Eigen::MatrixXd>& q, W
   if (ws.tips.cols() < n) ws.tips.resize(3, n);
   if (ws.column.size() != q.rows()) ws.column.resize(q.rows());
   auto tips = ws.tips.leftCols(n);
-  // The batched FK works in blocks of 16 configurations whose cost is mostly latency: a block
-  // of 1 to 4 costs about as much as 4 scalar tips (about 195 against 53 ns each, measured
-  // on the benchmark machine). A tail of at most 3 configurations (ABC's short batches, GA's
-  // 16 + 2 children) is therefore cheaper with tipPosition, column by column.
-  constexpr Eigen::Index kBlock = 16, kScalarTail = 3;
-  const Eigen::Index tail = n % kBlock <= kScalarTail ? n % kBlock : 0;
+  // The batched FK works in blocks of 4 SIMD vectors whose cost is mostly latency: a short last
+  // vector costs about as much as a full one. With 4 lanes, a block of 1 to 4 configurations
+  // costs about as much as 4 scalar tips (measured on the benchmark machine), so a tail of at
+  // most 3 past a multiple of 16 (GA's 16 + 2 children) is cheaper with tipPosition, column by
+  // column; with 8 lanes (AVX-512) only a tail of 1 past a multiple of 8 is (171 ns for 17
+  // configurations batched, 139 + 24 ns for 16 batched and one scalar).
+  const bool lanes8 = detail::fkWidestLanes() == 8;
+  const Eigen::Index rest = n % (lanes8 ? 8 : 16);
+  const Eigen::Index tail = rest <= (lanes8 ? 1 : 3) ? rest : 0;
   if (n > tail) tipPositions(robot_, q.leftCols(n - tail), tips.leftCols(n - tail));
   for (Eigen::Index i = n - tail; i < n; ++i) {
     ws.column = q.col(i);

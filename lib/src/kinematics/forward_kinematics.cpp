@@ -253,7 +253,7 @@ ARCIK_INLINE void tipBlock(const Robot& robot, const double* q, Eigen::Index str
   const int nvar = robot.numVariables(), ns = robot.numSections();
   const bool staged = nvar <= kMaxStaged;
   // stage[j kBlock + lane] = variable j of the block's lane-th configuration (zeros past count).
-  alignas(32) double stage[kMaxStaged * kBlock];
+  alignas(64) double stage[kMaxStaged * kBlock];
   // Whether some argument needs the general path (|theta| > kQuarterMax, huge phi): then every
   // lane is checked; otherwise (always within the solvers' bounds) no lane is.
   bool rare = !staged;
@@ -283,7 +283,7 @@ ARCIK_INLINE void tipBlock(const Robot& robot, const double* q, Eigen::Index str
     }
     return x;
   };
-  alignas(32) double res[3 * kBlock];
+  alignas(64) double res[3 * kBlock];
   for (int v = 0; v < nv; ++v) {
     D vx = {}, vy = {}, vz = {};
     for (int k = ns - 1; k >= 0; --k) {
@@ -331,30 +331,58 @@ ARCIK_INLINE void tipBlocks(const Robot& robot, const Eigen::Ref<const Eigen::Ma
   }
 }
 
-#if defined(__AVX__)
-// Built for AVX already (ARCIK_NATIVE): 4-lane vectors throughout.
-void tipBlocksBest(const Robot& robot, const Eigen::Ref<const Eigen::MatrixXd>& q, Eigen::Ref<Matrix3X>& tips) {
-  tipBlocks<detail::Double4>(robot, q, tips);
+// The widths the batched FK can run at on this CPU: 2 lanes (SSE2, the x86-64 baseline) always;
+// 4 (AVX2) and 8 (AVX-512F) through clones of the kernel chosen at run time (or throughout in a
+// build for such a CPU, ARCIK_NATIVE). Every width does the same IEEE operations lane by lane
+// (no FMA: this file is compiled with -ffp-contract=off), so all give the scalar FK's bits.
+#if defined(__AVX512F__)
+void tipBlocks8(const Robot& robot, const Eigen::Ref<const Eigen::MatrixXd>& q, Eigen::Ref<Matrix3X>& tips) {
+  tipBlocks<detail::Double8>(robot, q, tips);
 }
+bool haveLanes8() { return true; }
 #elif defined(__GNUC__) && defined(__x86_64__)
-// The portable build carries an AVX2 clone of the kernel, chosen at run time on CPUs that have
-// it. Same IEEE operations lane by lane (no FMA), so both give bit-identical tips.
-__attribute__((target("avx2"))) void tipBlocksAvx2(const Robot& robot, const Eigen::Ref<const Eigen::MatrixXd>& q,
+__attribute__((target("avx512f"))) void tipBlocks8(const Robot& robot, const Eigen::Ref<const Eigen::MatrixXd>& q,
                                                    Eigen::Ref<Matrix3X>& tips) {
+  tipBlocks<detail::Double8>(robot, q, tips);
+}
+bool haveLanes8() {
+  static const bool yes = __builtin_cpu_supports("avx512f");
+  return yes;
+}
+#define ARCIK_FK_LANES8 1
+#endif
+#if defined(__AVX__)
+void tipBlocks4(const Robot& robot, const Eigen::Ref<const Eigen::MatrixXd>& q, Eigen::Ref<Matrix3X>& tips) {
   tipBlocks<detail::Double4>(robot, q, tips);
 }
-void tipBlocksBest(const Robot& robot, const Eigen::Ref<const Eigen::MatrixXd>& q, Eigen::Ref<Matrix3X>& tips) {
-  static const bool avx2 = __builtin_cpu_supports("avx2");
-  if (avx2)
-    tipBlocksAvx2(robot, q, tips);
-  else
-    tipBlocks<detail::Double2>(robot, q, tips);
+bool haveLanes4() { return true; }
+#elif defined(__GNUC__) && defined(__x86_64__)
+__attribute__((target("avx2"))) void tipBlocks4(const Robot& robot, const Eigen::Ref<const Eigen::MatrixXd>& q,
+                                                Eigen::Ref<Matrix3X>& tips) {
+  tipBlocks<detail::Double4>(robot, q, tips);
 }
-#else
-void tipBlocksBest(const Robot& robot, const Eigen::Ref<const Eigen::MatrixXd>& q, Eigen::Ref<Matrix3X>& tips) {
-  tipBlocks<detail::Double2>(robot, q, tips);
+bool haveLanes4() {
+  static const bool yes = __builtin_cpu_supports("avx2");
+  return yes;
 }
+#define ARCIK_FK_LANES4 1
 #endif
+
+void tipBlocksAt(int lanes, const Robot& robot, const Eigen::Ref<const Eigen::MatrixXd>& q, Eigen::Ref<Matrix3X>& tips) {
+  switch (lanes) {
+#if defined(__AVX512F__) || defined(ARCIK_FK_LANES8)
+    case 8: tipBlocks8(robot, q, tips); return;
+#endif
+#if defined(__AVX__) || defined(ARCIK_FK_LANES4)
+    case 4: tipBlocks4(robot, q, tips); return;
+#endif
+    default: tipBlocks<detail::Double2>(robot, q, tips);
+  }
+}
+
+void tipBlocksBest(const Robot& robot, const Eigen::Ref<const Eigen::MatrixXd>& q, Eigen::Ref<Matrix3X>& tips) {
+  tipBlocksAt(detail::fkWidestLanes(), robot, q, tips);
+}
 
 }  // namespace
 
@@ -373,6 +401,33 @@ Matrix3X tipPositions(const Robot& robot, const Eigen::MatrixXd& q) {
   tipPositions(robot, q, tips);
   return tips;
 }
+
+namespace detail {
+
+int fkWidestLanes() {
+#if defined(__AVX512F__) || defined(ARCIK_FK_LANES8)
+  if (haveLanes8()) return 8;
+#endif
+#if defined(__AVX__) || defined(ARCIK_FK_LANES4)
+  if (haveLanes4()) return 4;
+#endif
+  return 2;
+}
+
+void tipPositionsLanes(const Robot& robot, const Eigen::Ref<const Eigen::MatrixXd>& q, Eigen::Ref<Matrix3X> tips,
+                       int lanes) {
+  if (lanes != 2 && lanes != 4 && lanes != 8) throw ParameterError("lanes", "must be 2, 4 or 8");
+  if (lanes > fkWidestLanes())
+    throw ParameterError("lanes", std::to_string(lanes) + " lanes need a CPU with " + (lanes == 8 ? "AVX-512F" : "AVX2") +
+                                      " (see detail::fkWidestLanes)");
+  if (q.rows() != robot.numVariables() || tips.cols() != q.cols()) {
+    tipPositions(robot, q, tips);  // its errors
+    return;
+  }
+  tipBlocksAt(lanes, robot, q, tips);
+}
+
+}  // namespace detail
 
 std::vector<Eigen::Isometry3d> sectionFrames(const Robot& robot, const Eigen::VectorXd& q) {
   checkQ(robot, q);

@@ -43,6 +43,7 @@ constexpr double kSinCosReducedMax = 1e5;
 #pragma GCC diagnostic ignored "-Wpsabi"
 typedef double Double2 __attribute__((vector_size(16)));  // SSE2, the x86-64 baseline
 typedef double Double4 __attribute__((vector_size(32)));  // AVX
+typedef double Double8 __attribute__((vector_size(64)));  // AVX-512
 #define ARCIK_INLINE inline __attribute__((always_inline))
 
 ARCIK_INLINE double blend(bool b, double x, double y) { return select(b, x, y); }
@@ -50,6 +51,8 @@ template <class M>
 ARCIK_INLINE Double2 blend(M m, Double2 x, Double2 y) { return m ? x : y; }
 template <class M>
 ARCIK_INLINE Double4 blend(M m, Double4 x, Double4 y) { return m ? x : y; }
+template <class M>
+ARCIK_INLINE Double8 blend(M m, Double8 x, Double8 y) { return m ? x : y; }
 ARCIK_INLINE double absolute(double x) { return std::abs(x); }
 template <class D>
 ARCIK_INLINE D absolute(D x) {
