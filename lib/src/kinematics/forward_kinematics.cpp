@@ -258,20 +258,24 @@ ARCIK_INLINE void tipBlock(const Robot& robot, const double* q, Eigen::Index str
   // lane is checked; otherwise (always within the solvers' bounds) no lane is.
   bool rare = !staged;
   if (staged) {
-    if (count < kBlock) std::fill(stage, stage + nvar * kBlock, 0.0);
-    for (int lane = 0; lane < count; ++lane)
-      for (int j = 0; j < nvar; ++j) stage[j * kBlock + lane] = q[lane * stride + j];
+    // Lanes past `count` in the last vector compute the straight robot; later ones are never read.
+    if (count < nv * kLanes)
+      for (int j = 0; j < nvar; ++j) std::fill(stage + j * kBlock + count, stage + j * kBlock + nv * kLanes, 0.0);
+    // The range checks are made on the scalars as they are copied. Loading the staged vectors
+    // back for them at once waited for the scalar stores (a vector load is not forwarded from
+    // several stores) and cost about a tenth of a block here (8 lanes, 16 configurations: 137
+    // -> 124 ns; PSO 6 % and ABC 4 % faster).
+    double limit[kMaxStaged];
     for (int k = 0; k < ns; ++k) {
-      const int ti = robot.thetaIndex(k), pi = robot.phiIndex(k);
-      for (int v = 0; v < nv; ++v) {
-        const D th = detail::loadLanes<D>(stage + ti * kBlock + v * kLanes);
-        rare |= anyLane(!(detail::absolute(th) <= kQuarterMax));
-        if (pi >= 0) {
-          const D ph = detail::loadLanes<D>(stage + pi * kBlock + v * kLanes);
-          rare |= anyLane(!(detail::absolute(ph) <= detail::kSinCosReducedMax));
-        }
-      }
+      limit[robot.thetaIndex(k)] = kQuarterMax;
+      if (robot.phiIndex(k) >= 0) limit[robot.phiIndex(k)] = detail::kSinCosReducedMax;
     }
+    for (int lane = 0; lane < count; ++lane)
+      for (int j = 0; j < nvar; ++j) {
+        const double x = q[lane * stride + j];
+        stage[j * kBlock + lane] = x;
+        rare |= !(std::abs(x) <= limit[j]);
+      }
   }
   // Variable j of the v-th vector's lanes.
   auto variable = [&](int j, int v) {
