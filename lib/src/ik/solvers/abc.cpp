@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <vector>
 
 #include "arcik/errors.hpp"
@@ -60,8 +61,13 @@ void AbcSolver::search(detail::Search& s) const {
   // since is rebuilt from the current sources and evaluated on its own (Search::evaluate). The
   // result is the sequential visits' bit for bit (the batched FK gives tipPosition's bits);
   // only the FK's cost changes.
-  std::vector<char> changed(static_cast<std::size_t>(sn) * static_cast<std::size_t>(d));  // (source, dim)
-  std::vector<char> source_changed(static_cast<std::size_t>(sn));
+  // The phase in which each (source, dim) and each source last changed: a stamp instead of flags
+  // cleared every phase (their two memset calls a phase were about 1 % of ABC's time). Unsigned,
+  // so the count wraps; a wrapped stamp can only make a visit look stale, and a stale visit is
+  // rebuilt from the current sources, which is always right.
+  std::vector<std::uint32_t> changed(static_cast<std::size_t>(sn) * static_cast<std::size_t>(d), ~0u);
+  std::vector<std::uint32_t> source_changed(static_cast<std::size_t>(sn), ~0u);
+  std::uint32_t phase = 0;
   const double* lo = s.lower().data();
   const double* hi = s.upper().data();
   auto build = [&](const Move& m, double* c) {
@@ -72,14 +78,13 @@ void AbcSolver::search(detail::Search& s) const {
   auto visitAll = [&](int count) {
     for (int t = 0; t < count; ++t) build(moves[static_cast<std::size_t>(t)], cand.data() + static_cast<std::ptrdiff_t>(t) * d);
     s.evaluateAhead(cand.leftCols(count));
-    std::fill(changed.begin(), changed.end(), 0);
-    std::fill(source_changed.begin(), source_changed.end(), 0);
+    ++phase;
     for (int t = 0; t < count; ++t) {
       const Move& m = moves[static_cast<std::size_t>(t)];
       const int i = m.source;
       double* c = cand.data() + static_cast<std::ptrdiff_t>(t) * d;
-      const bool stale = source_changed[static_cast<std::size_t>(i)] ||
-                         changed[static_cast<std::size_t>(m.partner) * static_cast<std::size_t>(d) + static_cast<std::size_t>(m.j)];
+      const bool stale = source_changed[static_cast<std::size_t>(i)] == phase ||
+                         changed[static_cast<std::size_t>(m.partner) * static_cast<std::size_t>(d) + static_cast<std::size_t>(m.j)] == phase;
       double f;
       if (stale) {
         build(m, v.data());
@@ -92,8 +97,8 @@ void AbcSolver::search(detail::Search& s) const {
         x(m.j, i) = c[m.j];  // the candidate is the current source but in dimension j
         fx[i] = f;
         trials[i] = 0;
-        source_changed[static_cast<std::size_t>(i)] = 1;
-        changed[static_cast<std::size_t>(i) * static_cast<std::size_t>(d) + static_cast<std::size_t>(m.j)] = 1;
+        source_changed[static_cast<std::size_t>(i)] = phase;
+        changed[static_cast<std::size_t>(i) * static_cast<std::size_t>(d) + static_cast<std::size_t>(m.j)] = phase;
       } else {
         ++trials[i];
       }
