@@ -60,7 +60,9 @@ target_compile_options(arcik PRIVATE -Wall -Wextra -Wpedantic)
 # GCC turns those into vector blends only when it may evaluate both arms, which
 # -fno-trapping-math allows. It changes no value: arcik never reads floating-point exception flags.
 # Its AVX-512 clone must not fuse a * b + c (AVX-512F has FMA instructions, and GCC contracts by
-# default): every width then does the same IEEE operations and gives the scalar FK's bits.
+# default): every width of the tip FK then does the same IEEE operations and gives the scalar
+# FK's bits, in every build. (Eigen's own FMA intrinsics in -march=native builds, used by the
+# Jacobian and the frames in this file, are not affected.)
 set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/lib/src/kinematics/forward_kinematics.cpp
                             PROPERTIES COMPILE_OPTIONS "-fno-trapping-math;-ffp-contract=off")
 # The GA's operators run on lanes (ga.cpp); GCC turns their per-lane sqrt into one vector

@@ -3,6 +3,7 @@ include(Catch)
 
 # One test binary for the whole suite keeps link time low on 2 cores.
 file(GLOB_RECURSE ARCIK_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+list(FILTER ARCIK_TEST_SOURCES EXCLUDE REGEX "/o0/")  # a program of its own, below
 add_executable(arcik_tests ${ARCIK_TEST_SOURCES})
 target_link_libraries(arcik_tests PRIVATE arcik::arcik Catch2::Catch2)
 target_include_directories(arcik_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
@@ -10,6 +11,17 @@ target_compile_definitions(arcik_tests PRIVATE
   ARCIK_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   ARCIK_BINARY_DIR="${PROJECT_BINARY_DIR}")
 catch_discover_tests(arcik_tests PROPERTIES TIMEOUT 300)
+
+# The SIMD clones of the batched FK and the GA built at -O0, as in a Debug build, from the
+# library's sources (tests/o0/simd_clones.cpp says why). Its own objects of those two files take
+# precedence over the static library's.
+if(NOT BUILD_SHARED_LIBS)
+  add_executable(arcik_simd_o0 o0/simd_clones.cpp ${PROJECT_SOURCE_DIR}/lib/src/kinematics/forward_kinematics.cpp
+                               ${PROJECT_SOURCE_DIR}/lib/src/ik/solvers/ga.cpp)
+  target_compile_options(arcik_simd_o0 PRIVATE -O0 -fno-trapping-math -fno-math-errno -ffp-contract=off)
+  target_link_libraries(arcik_simd_o0 PRIVATE arcik::arcik)
+  add_test(NAME simd_clones_at_O0 COMMAND arcik_simd_o0)
+endif()
 
 # End-to-end tests of paper_experiments (docs/experiments.md), run by ctest only.
 if(TARGET paper_experiments)

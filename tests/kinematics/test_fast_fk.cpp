@@ -76,6 +76,24 @@ Eigen::MatrixXd sampleConfigurations(const Robot& robot, int n, detail::Rng& rng
   return q;
 }
 
+// Every SIMD width of the batched FK this CPU has (2, and 4 with AVX2, 8 with AVX-512F).
+std::vector<int> fkWidths() {
+  std::vector<int> widths;
+  for (int lanes : {2, 4, 8})
+    if (lanes <= detail::fkWidestLanes()) widths.push_back(lanes);
+  return widths;
+}
+
+// tipPositions at `lanes` lanes (0: the default width).
+Matrix3X tipsAt(const Robot& robot, const Eigen::MatrixXd& q, int lanes) {
+  Matrix3X tips(3, q.cols());
+  if (lanes == 0)
+    tipPositions(robot, q, tips);
+  else
+    detail::tipPositionsLanes(robot, q, tips, lanes);
+  return tips;
+}
+
 }  // namespace
 
 TEST_CASE("fast sin/cos agrees with libm to a few ulp", "[fk][math]") {
@@ -183,10 +201,8 @@ TEST_CASE("fast sin/cos special values", "[fk][math]") {
 
 TEST_CASE("batched FK equals single FK to 1e-12", "[fk][batch]") {
   detail::Rng rng(77);
-  // Every SIMD width this CPU has (2, and 4 with AVX2, 8 with AVX-512F), then the default one.
-  std::vector<int> widths;
-  for (int lanes : {2, 4, 8})
-    if (lanes <= detail::fkWidestLanes()) widths.push_back(lanes);
+  // Every SIMD width this CPU has, then the default one.
+  std::vector<int> widths = fkWidths();
   widths.push_back(0);
   for (const Robot& robot : {dcmSCdcr(), mixedRobot()})
   for (int lanes : widths) {
@@ -249,11 +265,14 @@ TEST_CASE("batched FK at theta = 0 is exact and takes any column layout", "[fk][
   Eigen::MatrixXd qm = sampleConfigurations(mixed, 9, rng);
   qm(mixed.phiIndex(1), 4) = 3.3e7;
   qm(mixed.phiIndex(3), 8) = -1e12;
-  const Matrix3X tm = tipPositions(mixed, qm);
-  for (int i = 0; i < 9; ++i) {
-    const Eigen::VectorXd qi = qm.col(i);
-    CHECK((tm.col(i) - tipPosition(mixed, qi)).norm() <= 1e-12);
-    CHECK((tm.col(i) - chainTip(mixed, qi)).norm() <= 1e-9);
+  for (int lanes : fkWidths()) {
+    INFO(lanes << " lanes");
+    const Matrix3X tm = tipsAt(mixed, qm, lanes);
+    for (int i = 0; i < 9; ++i) {
+      const Eigen::VectorXd qi = qm.col(i);
+      CHECK(tm.col(i) == tipPosition(mixed, qi));  // the same operations, libm on the same lanes
+      CHECK((tm.col(i) - chainTip(mixed, qi)).norm() <= 1e-9);
+    }
   }
 }
 
@@ -287,6 +306,10 @@ TEST_CASE("shape values within a few ulp of libm on both paths", "[fk][math]") {
     CHECK(tips.col(i) == p);  // the same IEEE operations on every path (see above)
   }
   CHECK(worst <= 1e-15);
+  for (int lanes : fkWidths()) {
+    INFO(lanes << " lanes");
+    CHECK(tipsAt(one, q, lanes) == tips);  // so every width equals tipPosition too
+  }
 }
 
 TEST_CASE("bending planes at quarter turns and thetas beyond pi", "[fk][batch]") {
@@ -314,13 +337,17 @@ TEST_CASE("bending planes at quarter turns and thetas beyond pi", "[fk][batch]")
   CHECK(robot.cosPhi(5) == std::cos(0.4));
   detail::Rng rng(11);
   const Eigen::MatrixXd q = sampleConfigurations(robot, 101, rng);  // about half the thetas beyond pi
-  const Matrix3X tips = tipPositions(robot, q);
-  double worst = 0.0, worst_chain = 0.0;
-  for (int i = 0; i < q.cols(); ++i) {
-    const Eigen::VectorXd qi = q.col(i);
-    worst = std::max(worst, (tips.col(i) - tipPosition(robot, qi)).cwiseAbs().maxCoeff());
-    worst_chain = std::max(worst_chain, (tips.col(i) - chainTip(robot, qi)).norm());
+  for (int lanes : fkWidths()) {
+    INFO(lanes << " lanes");
+    const Matrix3X tips = tipsAt(robot, q, lanes);
+    double worst_chain = 0.0;
+    int identical = 0;
+    for (int i = 0; i < q.cols(); ++i) {
+      const Eigen::VectorXd qi = q.col(i);
+      identical += tips.col(i) == tipPosition(robot, qi) ? 1 : 0;
+      worst_chain = std::max(worst_chain, (tips.col(i) - chainTip(robot, qi)).norm());
+    }
+    CHECK(identical == q.cols());  // the general path too, lane by lane
+    CHECK(worst_chain <= 1e-10);
   }
-  CHECK(worst <= 1e-12);
-  CHECK(worst_chain <= 1e-10);
 }

@@ -9,8 +9,9 @@
 namespace arcik::testing {
 
 // The same solve: evaluations, iterations and status always; the result and history bit for bit
-// where the batched and the single FK are the same IEEE operations (without FMA contraction:
-// FK test "batched FK equals single FK"), else the initial population's best.
+// without FMA contraction, else the initial population's best (in -march=native builds the
+// solver's and the oracle's own arithmetic may be fused differently; the FK is the same
+// operations in every build, FK test "batched FK equals single FK").
 inline void checkSameSolve(const SolveResult& a, const SolveResult& b) {
   INFO(a.report() << "\n" << b.report());
   CHECK(a.evaluations == b.evaluations);

@@ -7,8 +7,10 @@
 #include "arcik/errors.hpp"
 #include "arcik/kinematics/fast_math.hpp"
 
-// The 4-lane kernels are always inlined into the AVX2 clone (see fast_math.hpp), so GCC's note
-// on the ABI of 32-byte vectors in a baseline build does not apply.
+// The 4- and 8-lane kernels and every helper that takes or returns their vectors are always
+// inlined into the AVX2 and AVX-512 clones (see fast_math.hpp), so GCC's note on the ABI of 32-
+// and 64-byte vectors in a baseline build does not apply. A helper that is not (a plain lambda)
+// would be called across that ABI boundary at -O0 and break: tests/o0 builds this file at -O0.
 #pragma GCC diagnostic ignored "-Wpsabi"
 
 namespace arcik {
@@ -81,7 +83,7 @@ namespace {
 // with a single division: for cos t > 0, 1 - cos t = sin^2 t / (1 + cos t) (no cancellation
 // for small t) and both share the denominator (1 + cos t) t; otherwise the plain forms over t.
 // Taylor series below 1e-3 rad (first omitted terms < 1e-19), exact at t = 0. D = double,
-// detail::Double2 or detail::Double4; the choices are blends, not branches. The general path,
+// detail::Double2, Double4 or Double8; the choices are blends, not branches. The general path,
 // for |t| > pi (arcQuarter below covers the rest).
 template <class D>
 ARCIK_INLINE void arcValuesGeneral(D l, D t, D c, D s, D& lg, D& lh) {
@@ -112,7 +114,7 @@ constexpr double kQuarterMax = kPi;
 // division, range reduction or series switch: with sinc r = sin r / r and cos r from Cephes'
 // polynomials (fast_math.hpp), sin(t/2)/(t/2) = sinc r cos r = a and cos(t/2) = 1 - 2 sin^2 r,
 // so h = sin t / t = a cos(t/2), g = (1 - cos t)/t = 2 sin^2(t/2)/t = (t/2) a^2, sin t = t h and
-// cos t = 1 - t g. Smooth and exact at t = 0 (g = 0, h = 1). D = double, Double2 or Double4.
+// cos t = 1 - t g. Smooth and exact at t = 0 (g = 0, h = 1). D = double, Double2, Double4 or Double8.
 template <class D>
 ARCIK_INLINE void arcQuarter(D l, D t, D& c, D& s, D& lg, D& lh) {
   const D r = 0.25 * t, z = r * r;
@@ -278,7 +280,7 @@ ARCIK_INLINE void tipBlock(const Robot& robot, const double* q, Eigen::Index str
       }
   }
   // Variable j of the v-th vector's lanes.
-  auto variable = [&](int j, int v) {
+  auto variable = [&](int j, int v) __attribute__((always_inline)) {
     D x = {};
     if (staged) {
       x = detail::loadLanes<D>(stage + j * kBlock + v * kLanes);
@@ -380,7 +382,8 @@ void tipBlocksAt(int lanes, const Robot& robot, const Eigen::Ref<const Eigen::Ma
 #if defined(__AVX__) || defined(ARCIK_FK_LANES4)
     case 4: tipBlocks4(robot, q, tips); return;
 #endif
-    default: tipBlocks<detail::Double2>(robot, q, tips);
+    case 2: tipBlocks<detail::Double2>(robot, q, tips); return;
+    default: throw ParameterError("lanes", std::to_string(lanes) + " lanes are not built into this library");
   }
 }
 

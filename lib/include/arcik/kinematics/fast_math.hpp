@@ -1,7 +1,7 @@
 #pragma once
 // Elementary functions inline and branch-free, written once for scalars and for SIMD vectors
-// (SSE2, the x86-64 baseline, and AVX2 where the FK and the GA pick it at run time), so every
-// lane width gives the same bits:
+// (SSE2, the x86-64 baseline, and AVX2 and AVX-512 where the FK and the GA pick them at run
+// time), so every lane width gives the same bits:
 // - sin and cos together: the polynomials and the three-part reduction constants are those of
 //   Cephes (Moshier 1989, sin.c): minimax on [-pi/4, pi/4], within 1 ulp there; the argument is
 //   reduced by the nearest multiple of pi/2 in Cody-Waite form (Cody & Waite 1980), exact while
@@ -36,9 +36,10 @@ constexpr double kSinCosReducedMax = 1e5;
 // The kernels below are written once for a scalar `double` and for short SIMD vectors of
 // doubles (GCC/Clang vector extensions: +, *, / and comparisons act lane-wise; a comparison
 // gives a lane mask). Vector selects are mask blends, scalar ones bit blends: neither branches.
-// They are always inlined, so that a caller compiled for a wider instruction set (the AVX2
-// clone of the batched FK) gets them compiled for it too; the 4-lane ones therefore never exist
-// out of line, and GCC's ABI note on 32-byte vectors in a baseline build does not apply.
+// They are always inlined, so that a caller compiled for a wider instruction set (the AVX2 and
+// AVX-512 clones of the batched FK, the GA's AVX2 clone) gets them compiled for it too; the 4-
+// and 8-lane ones therefore never exist out of line, and GCC's ABI note on 32- and 64-byte
+// vectors in a baseline build does not apply (callers' own helpers must be always_inline too).
 #pragma GCC diagnostic push
 #pragma GCC diagnostic ignored "-Wpsabi"
 typedef double Double2 __attribute__((vector_size(16)));  // SSE2, the x86-64 baseline
@@ -103,7 +104,7 @@ ARCIK_INLINE D cosTail(D z) {
 }
 
 // The reduced path for |x| <= kSinCosReducedMax (other x give garbage or NaN), D = double,
-// Double2 or Double4. Callers with unbounded input fix up the rare large arguments (sinCos, tipPositions).
+// Double2, Double4 or Double8. Callers with unbounded input fix up the rare large arguments (sinCos, tipPositions).
 template <class D>
 ARCIK_INLINE void sinCosKernel(D x, D& s, D& c) {
   // Adding 1.5 * 2^52 rounds a double of magnitude < 2^51 to an integer (round to nearest even).
