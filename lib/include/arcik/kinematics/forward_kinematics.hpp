@@ -32,7 +32,6 @@ Eigen::Vector3d tipPosition(const Robot& robot, const Eigen::VectorXd& q);
 void tipPositions(const Robot& robot, const Eigen::Ref<const Eigen::MatrixXd>& q, Eigen::Ref<Matrix3X> tips);
 Matrix3X tipPositions(const Robot& robot, const Eigen::MatrixXd& q);
 
-
 namespace detail {
 // The batched FK's SIMD width on this CPU (2, 4 or 8 lanes), and tipPositions at a given width
 // no wider than that, for tests: every width gives the same tips bit for bit.
@@ -40,6 +39,7 @@ int fkWidestLanes();
 void tipPositionsLanes(const Robot& robot, const Eigen::Ref<const Eigen::MatrixXd>& q, Eigen::Ref<Matrix3X> tips,
                        int lanes);
 }  // namespace detail
+
 // Tip frame; its z axis is the backbone tangent at the tip.
 Eigen::Isometry3d tipPose(const Robot& robot, const Eigen::VectorXd& q);
 // Frames at the base and at the end of every section: numSections() + 1 entries, base first.
