@@ -341,11 +341,13 @@ ARCIK_INLINE void tipBlocks(const Robot& robot, const Eigen::Ref<const Eigen::Ma
 // 4 (AVX2) and 8 (AVX-512F) through clones of the kernel chosen at run time (or throughout in a
 // build for such a CPU, ARCIK_NATIVE). Every width does the same IEEE operations lane by lane
 // (no FMA: this file is compiled with -ffp-contract=off), so all give the scalar FK's bits.
+// ARCIK_FK_LANES4 / ARCIK_FK_LANES8: the 4- / 8-lane kernel is built in.
 #if defined(__AVX512F__)
 void tipBlocks8(const Robot& robot, const Eigen::Ref<const Eigen::MatrixXd>& q, Eigen::Ref<Matrix3X>& tips) {
   tipBlocks<detail::Double8>(robot, q, tips);
 }
 bool haveLanes8() { return true; }
+#define ARCIK_FK_LANES8 1
 #elif defined(__GNUC__) && defined(__x86_64__)
 __attribute__((target("avx512f"))) void tipBlocks8(const Robot& robot, const Eigen::Ref<const Eigen::MatrixXd>& q,
                                                    Eigen::Ref<Matrix3X>& tips) {
@@ -362,6 +364,7 @@ void tipBlocks4(const Robot& robot, const Eigen::Ref<const Eigen::MatrixXd>& q, 
   tipBlocks<detail::Double4>(robot, q, tips);
 }
 bool haveLanes4() { return true; }
+#define ARCIK_FK_LANES4 1
 #elif defined(__GNUC__) && defined(__x86_64__)
 __attribute__((target("avx2"))) void tipBlocks4(const Robot& robot, const Eigen::Ref<const Eigen::MatrixXd>& q,
                                                 Eigen::Ref<Matrix3X>& tips) {
@@ -376,10 +379,10 @@ bool haveLanes4() {
 
 void tipBlocksAt(int lanes, const Robot& robot, const Eigen::Ref<const Eigen::MatrixXd>& q, Eigen::Ref<Matrix3X>& tips) {
   switch (lanes) {
-#if defined(__AVX512F__) || defined(ARCIK_FK_LANES8)
+#if defined(ARCIK_FK_LANES8)
     case 8: tipBlocks8(robot, q, tips); return;
 #endif
-#if defined(__AVX__) || defined(ARCIK_FK_LANES4)
+#if defined(ARCIK_FK_LANES4)
     case 4: tipBlocks4(robot, q, tips); return;
 #endif
     case 2: tipBlocks<detail::Double2>(robot, q, tips); return;
@@ -412,10 +415,10 @@ Matrix3X tipPositions(const Robot& robot, const Eigen::MatrixXd& q) {
 namespace detail {
 
 int fkWidestLanes() {
-#if defined(__AVX512F__) || defined(ARCIK_FK_LANES8)
+#if defined(ARCIK_FK_LANES8)
   if (haveLanes8()) return 8;
 #endif
-#if defined(__AVX__) || defined(ARCIK_FK_LANES4)
+#if defined(ARCIK_FK_LANES4)
   if (haveLanes4()) return 4;
 #endif
   return 2;
