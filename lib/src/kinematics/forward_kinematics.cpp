@@ -261,8 +261,9 @@ ARCIK_INLINE void tipBlock(const Robot& robot, const double* q, Eigen::Index str
   bool rare = !staged;
   if (staged) {
     // Lanes past `count` in the last vector compute the straight robot; later ones are never read.
+    // One vector store per variable, not a call to memset (std::fill became one).
     if (count < nv * kLanes)
-      for (int j = 0; j < nvar; ++j) std::fill(stage + j * kBlock + count, stage + j * kBlock + nv * kLanes, 0.0);
+      for (int j = 0; j < nvar; ++j) detail::storeLanes(stage + j * kBlock + (nv - 1) * kLanes, D{});
     // The range checks are made on the scalars as they are copied. Loading the staged vectors
     // back for them at once waited for the scalar stores (a vector load is not forwarded from
     // several stores) and cost about a tenth of a block here (8 lanes, 16 configurations: 137
