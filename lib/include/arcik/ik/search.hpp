@@ -54,12 +54,14 @@ class Search {
   void evaluateAhead(const Eigen::Ref<const Eigen::MatrixXd>& x);
   // Inline: called once per evaluation by BA, ABC and PSO (a call and the full checks were
   // about a tenth of PSO's time); the rare paths are out of line.
-  double accept(const Eigen::Ref<const Eigen::VectorXd>& q, Eigen::Index column) {
+  double accept(const Eigen::Ref<const Eigen::VectorXd>& q, Eigen::Index column) { return accept(q.data(), column); }
+  // The same with q as dim() contiguous values (no Ref to build in the caller's loop).
+  double accept(const double* q, Eigen::Index column) {
     if (!budgetLeft()) return std::numeric_limits<double>::infinity();
-    if (!problem_.terms().empty()) return acceptWithTerms(q, column);
+    if (!problem_.terms().empty()) return acceptWithTerms(Eigen::Map<const Eigen::VectorXd>(q, dim()), column);
     ++evaluations_;
     const double f = ahead_f_[column];
-    if (f < best_objective_) noteBest(q, f, ahead_error_sq_[column]);
+    if (f < best_objective_) noteBest(Eigen::Map<const Eigen::VectorXd>(q, dim()), f, ahead_error_sq_[column]);
     return f;
   }
 

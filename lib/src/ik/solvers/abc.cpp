@@ -70,37 +70,46 @@ void AbcSolver::search(detail::Search& s) const {
   std::uint32_t phase = 0;
   const double* lo = s.lower().data();
   const double* hi = s.upper().data();
-  auto build = [&](const Move& m, double* c) {
-    const double* xi = x.data() + static_cast<std::ptrdiff_t>(m.source) * d;
+  // The loops below work on raw pointers held in locals: through the lambdas' captures every
+  // store into a source (a double) could alias them, and they were reloaded at each visit.
+  double* const xs = x.data();
+  double* const fs = fx.data();
+  int* const tr = trials.data();
+  double* const cs = cand.data();
+  double* const vs = v.data();
+  std::uint32_t* const ch = changed.data();
+  std::uint32_t* const sch = source_changed.data();
+  const Move* const ms = moves.data();
+  auto build = [=](const Move& m, double* c) __attribute__((always_inline)) {
+    const double* xi = xs + static_cast<std::ptrdiff_t>(m.source) * d;
     for (int q = 0; q < d; ++q) c[q] = xi[q];  // d is small: no call to memmove
-    c[m.j] = std::clamp(xi[m.j] + m.phi * (xi[m.j] - x(m.j, m.partner)), lo[m.j], hi[m.j]);
+    c[m.j] = std::clamp(xi[m.j] + m.phi * (xi[m.j] - xs[static_cast<std::ptrdiff_t>(m.partner) * d + m.j]), lo[m.j], hi[m.j]);
   };
   auto visitAll = [&](int count) {
-    for (int t = 0; t < count; ++t) build(moves[static_cast<std::size_t>(t)], cand.data() + static_cast<std::ptrdiff_t>(t) * d);
+    for (int t = 0; t < count; ++t) build(ms[t], cs + static_cast<std::ptrdiff_t>(t) * d);
     s.evaluateAhead(cand.leftCols(count));
-    ++phase;
+    const std::uint32_t now = ++phase;
     for (int t = 0; t < count; ++t) {
-      const Move& m = moves[static_cast<std::size_t>(t)];
+      const Move m = ms[t];
       const int i = m.source;
-      double* c = cand.data() + static_cast<std::ptrdiff_t>(t) * d;
-      const bool stale = source_changed[static_cast<std::size_t>(i)] == phase ||
-                         changed[static_cast<std::size_t>(m.partner) * static_cast<std::size_t>(d) + static_cast<std::size_t>(m.j)] == phase;
+      double* c = cs + static_cast<std::ptrdiff_t>(t) * d;
+      const bool stale = sch[i] == now || ch[static_cast<std::ptrdiff_t>(m.partner) * d + m.j] == now;
       double f;
       if (stale) {
-        build(m, v.data());
-        c[m.j] = v[m.j];
+        build(m, vs);
+        c[m.j] = vs[m.j];
         f = s.evaluate(v);
       } else {
-        f = s.accept(cand.col(t), t);
+        f = s.accept(c, t);
       }
-      if (f < fx[i]) {
-        x(m.j, i) = c[m.j];  // the candidate is the current source but in dimension j
-        fx[i] = f;
-        trials[i] = 0;
-        source_changed[static_cast<std::size_t>(i)] = phase;
-        changed[static_cast<std::size_t>(i) * static_cast<std::size_t>(d) + static_cast<std::size_t>(m.j)] = phase;
+      if (f < fs[i]) {
+        xs[static_cast<std::ptrdiff_t>(i) * d + m.j] = c[m.j];  // the candidate is the current source but in dimension j
+        fs[i] = f;
+        tr[i] = 0;
+        sch[i] = now;
+        ch[static_cast<std::ptrdiff_t>(i) * d + m.j] = now;
       } else {
-        ++trials[i];
+        ++tr[i];
       }
     }
   };
