@@ -11,7 +11,7 @@ namespace arcik::detail {
 // Thread safety: not thread-safe; one generator per solve call (scratch state).
 class Rng {
  public:
-  explicit Rng(std::uint64_t seed) {
+  explicit Rng(std::uint64_t seed) : zig_(&ziggurat()) {
     for (auto& word : s_) word = splitmix(seed);
   }
   std::uint64_t next() {
@@ -46,23 +46,37 @@ class Rng {
     a = static_cast<int>(((x >> 32) * static_cast<std::uint64_t>(n)) >> 32);
     b = static_cast<int>(((x & 0xffffffffULL) * static_cast<std::uint64_t>(m)) >> 32);
   }
-  // Standard normal (Marsaglia polar method).
+  // Standard normal: the ziggurat of Marsaglia & Tsang (2000) with 256 layers. One draw of
+  // next() gives the layer (its low 8 bits) and a signed 53-bit uniform (its high bits); about
+  // 99 % of draws end there with one multiplication and one comparison. The rest test a wedge
+  // (one exp) or sample the tail beyond R (Marsaglia 1964, two logs). 2.8x faster here than the
+  // polar method it replaced (10.8 -> 3.9 ns per normal, one micro-benchmark run), which took
+  // two uniforms, a log, a square root and a division per pair and rejected 21 % of the pairs.
   double normal() {
-    if (has_spare_) {
-      has_spare_ = false;
-      return spare_;
+    for (;;) {
+      const std::uint64_t w = next();
+      const int i = static_cast<int>(w & 255u);
+      // In [-1, 1): the high 53 bits as a signed integer (an arithmetic shift), times 2^-52.
+      const double u = static_cast<double>(static_cast<std::int64_t>(w) >> 11) * 0x1.0p-52;
+      const double x = u * zig_->x[i];
+      if (std::abs(x) < zig_->x[i + 1]) return x;  // inside the layer's box (for layer 0, |x| < R)
+      if (i == 0) return normalTail(u < 0.0);
+      const double y = zig_->f[i] + uniform() * (zig_->f[i + 1] - zig_->f[i]);
+      if (y < std::exp(-0.5 * x * x)) return x;  // under the curve in the layer's wedge
     }
-    double u, v, r2;
-    do {
-      u = 2.0 * uniform() - 1.0;
-      v = 2.0 * uniform() - 1.0;
-      r2 = u * u + v * v;
-    } while (r2 >= 1.0 || r2 == 0.0);
-    const double m = std::sqrt(-2.0 * std::log(r2) / r2);
-    spare_ = v * m;
-    has_spare_ = true;
-    return u * m;
   }
+
+  // The ziggurat's layers (tests check them): x[0] = V / f(R) the width of the base layer (box
+  // [0, R] x [0, f(R)] plus the tail), x[1] = R, and layer i >= 1 the box [0, x[i]] x [f(x[i]),
+  // f(x[i+1])], all of area V, with f(x) = exp(-x^2 / 2), f[i] = f(x[i]) and x[256] = 0.
+  struct Ziggurat {
+    static constexpr int kLayers = 256;
+    static constexpr double kR = 3.6541528853610088;
+    static constexpr double kV = 0.00492867323399;
+    double x[kLayers + 1];
+    double f[kLayers + 1];
+  };
+  static const Ziggurat& ziggurat();
 
  private:
   static std::uint64_t rotl(std::uint64_t x, int k) { return (x << k) | (x >> (64 - k)); }
@@ -72,9 +86,10 @@ class Rng {
     z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
     return z ^ (z >> 31);
   }
+  // Beyond R, from the base layer: R + a with a = -log(U1) / R, kept when -2 log(U2) >= a^2.
+  double normalTail(bool negative);
   std::uint64_t s_[4];
-  double spare_ = 0.0;
-  bool has_spare_ = false;
+  const Ziggurat* zig_;  // held, so normal() needs no guard of a function-local static
 };
 
 }  // namespace arcik::detail
