@@ -95,7 +95,6 @@ void AcoSolver::search(detail::Search& s) const {
     cumulative[l] = total;
   }
 
-  Eigen::VectorXd ant(d);
   // sigma of guide l in dimension i depends only on the archive: computed once per iteration
   // for each guide in use (with the default q nearly every ant follows the best).
   Eigen::MatrixXd sigma(d, k);
@@ -104,6 +103,7 @@ void AcoSolver::search(detail::Search& s) const {
   const double* hi = s.upper().data();
   while (s.nextIteration()) {
     for (int a = 0; a < m; ++a) {
+      double* const ant = archive.data() + static_cast<std::ptrdiff_t>(k + a) * d;
       const double r = rng.uniform() * total;
       int l = 0;
       while (l < k - 1 && cumulative[l] <= r) ++l;
@@ -129,9 +129,8 @@ void AcoSolver::search(detail::Search& s) const {
           }
           y = std::clamp(y, lo[i], hi[i]);
         }
-        ant[i] = y;
+        ant[i] = y;  // straight into the archive's spare column: copying a column was a memcpy call
       }
-      archive.col(k + a) = ant;
     }
     // Sampling reads only the archive, so the ants of an iteration are evaluated as one batch.
     s.evaluateBatch(archive.middleCols(k, m), fa.segment(k, m));
