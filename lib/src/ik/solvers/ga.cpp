@@ -137,26 +137,61 @@ struct GaBreeding {
   double* const* child1 = nullptr;  // pair k's children
   double* const* child2 = nullptr;
   const double *sbx_u = nullptr, *crossed = nullptr, *coin = nullptr, *v1 = nullptr, *v2 = nullptr;
+  // A child's variable drawn for mutation: where it is, its draw, its index. Room for every
+  // variable of every child, plus one (the list is written before its count advances).
+  struct Mutation {
+    double* value;
+    double v;
+    int j;
+  };
+  Mutation* todo = nullptr;
 };
 
+// The crossover of pair k's variables j.. on lanes of D; the children's variables drawn for a
+// mutation are listed in g.todo for mutateAll.
 template <class D>
-ARCIK_INLINE void breedLanes(const GaBreeding& g, int k, int j) {
+ARCIK_INLINE void crossLanes(const GaBreeding& g, int k, int j, int& todo) {
   using detail::loadLanes;
+  constexpr int kLanes = static_cast<int>(sizeof(D) / sizeof(double));
   const std::ptrdiff_t at = static_cast<std::ptrdiff_t>(k) * g.d + j;
   const D ya = loadLanes<D>(g.parent1[k] + j), yb = loadLanes<D>(g.parent2[k] + j);
-  const D lb = loadLanes<D>(g.lb + j), ub = loadLanes<D>(g.ub + j), ir = loadLanes<D>(g.inv_range + j);
+  const D lb = loadLanes<D>(g.lb + j), ub = loadLanes<D>(g.ub + j);
   D lo, hi;
   sbxLanes(ya, yb, lb, ub, loadLanes<D>(g.sbx_u + at), *g.eta_c, lo, hi);
   const auto cross = (loadLanes<D>(g.crossed + at) != 0.0) & (detail::absolute(ya - yb) > 1e-14);
   const auto flip = loadLanes<D>(g.coin + at) != 0.0;
-  D c1 = blend(cross, blend(flip, hi, lo), ya);
-  D c2 = blend(cross, blend(flip, lo, hi), yb);
-  const auto free = lb < ub;
-  const D v1 = loadLanes<D>(g.v1 + at), v2 = loadLanes<D>(g.v2 + at);
-  c1 = blend((v1 < g.pm) & free, mutationLanes(c1, lb, ub, ir, v1 * g.inv_pm, *g.eta_m), c1);
-  c2 = blend((v2 < g.pm) & free, mutationLanes(c2, lb, ub, ir, v2 * g.inv_pm, *g.eta_m), c2);
-  detail::storeLanes(g.child1[k] + j, c1);
-  detail::storeLanes(g.child2[k] + j, c2);
+  detail::storeLanes(g.child1[k] + j, blend(cross, blend(flip, hi, lo), ya));
+  detail::storeLanes(g.child2[k] + j, blend(cross, blend(flip, lo, hi), yb));
+  // Branchless: every variable is written to the list, the count advances for those drawn.
+  for (int l = 0; l < kLanes; ++l) {
+    const int jl = j + l;
+    const bool free = g.lb[jl] < g.ub[jl];
+    g.todo[todo] = {g.child1[k] + jl, g.v1[at + l], jl};
+    todo += (g.v1[at + l] < g.pm) & free;
+    g.todo[todo] = {g.child2[k] + jl, g.v2[at + l], jl};
+    todo += (g.v2[at + l] < g.pm) & free;
+  }
+}
+
+// The polynomial mutation of the listed variables first .. first + kLanes - 1, packed on lanes:
+// about half of the variables are drawn for it (p_m = 0.5), and its powers (a log and an exp
+// per variable) were most of a generation's breeding when computed on every lane and blended.
+template <class D>
+ARCIK_INLINE void mutateLanes(const GaBreeding& g, int first) {
+  constexpr int kLanes = static_cast<int>(sizeof(D) / sizeof(double));
+  using detail::loadLanes;
+  double y[kLanes], lb[kLanes], ub[kLanes], ir[kLanes], u[kLanes], r[kLanes];
+  for (int l = 0; l < kLanes; ++l) {
+    const GaBreeding::Mutation& m = g.todo[first + l];
+    y[l] = *m.value;
+    lb[l] = g.lb[m.j];
+    ub[l] = g.ub[m.j];
+    ir[l] = g.inv_range[m.j];
+    u[l] = m.v * g.inv_pm;
+  }
+  detail::storeLanes(r, mutationLanes(loadLanes<D>(y), loadLanes<D>(lb), loadLanes<D>(ub), loadLanes<D>(ir),
+                                      loadLanes<D>(u), *g.eta_m));
+  for (int l = 0; l < kLanes; ++l) *g.todo[first + l].value = r[l];
 }
 
 // Lanes of D, the rest one at a time: the same IEEE operations either way (no FMA contraction
@@ -164,11 +199,15 @@ ARCIK_INLINE void breedLanes(const GaBreeding& g, int k, int j) {
 template <class D>
 ARCIK_INLINE void breedAll(const GaBreeding& g) {
   constexpr int kLanes = static_cast<int>(sizeof(D) / sizeof(double));
+  int todo = 0;
   for (int k = 0; k < g.pairs; ++k) {
     int j = 0;
-    for (; j + kLanes <= g.d; j += kLanes) breedLanes<D>(g, k, j);
-    for (; j < g.d; ++j) breedLanes<double>(g, k, j);
+    for (; j + kLanes <= g.d; j += kLanes) crossLanes<D>(g, k, j, todo);
+    for (; j < g.d; ++j) crossLanes<double>(g, k, j, todo);
   }
+  int first = 0;
+  for (; first + kLanes <= todo; first += kLanes) mutateLanes<D>(g, first);
+  for (; first < todo; ++first) mutateLanes<double>(g, first);
 }
 
 #if defined(__GNUC__) && defined(__x86_64__) && !defined(__AVX__)
@@ -202,7 +241,7 @@ struct BreedingBuffers {
   BreedingBuffers(int d, int pairs, double pm, const double* lb, const double* ub, const double* inv_range,
                   const EtaPower& eta_c, const EtaPower& eta_m)
       : sbx_u(cells(d, pairs)), crossed(sbx_u.size()), coin(sbx_u.size()), v1(sbx_u.size()), v2(sbx_u.size()),
-        parent1(pairs), parent2(pairs), child1(pairs), child2(pairs) {
+        parent1(pairs), parent2(pairs), child1(pairs), child2(pairs), todo(2 * sbx_u.size() + 1) {
     view.d = d;
     view.pairs = pairs;
     view.lb = lb;
@@ -221,6 +260,7 @@ struct BreedingBuffers {
     view.coin = coin.data();
     view.v1 = v1.data();
     view.v2 = v2.data();
+    view.todo = todo.data();
   }
   BreedingBuffers(const BreedingBuffers&) = delete;  // the view points into this object
   BreedingBuffers& operator=(const BreedingBuffers&) = delete;
@@ -229,6 +269,7 @@ struct BreedingBuffers {
   std::vector<double> sbx_u, crossed, coin, v1, v2;
   std::vector<const double*> parent1, parent2;
   std::vector<double*> child1, child2;
+  std::vector<GaBreeding::Mutation> todo;
   GaBreeding view;
 };
 
