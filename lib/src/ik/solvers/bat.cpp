@@ -24,6 +24,33 @@ void BatParams::validate() const {
 
 BatSolver::BatSolver(BatParams params) : params_(params) { params_.validate(); }
 
+namespace {
+
+// Bat i's candidate and velocity in dimensions j.. (D = double or detail::Double2): as Yang's
+// loop, with selects for the random cases. On SSE2 lanes the selects are mask operations in the
+// vector registers; as scalar bit blends they moved every value to the integer registers and
+// back (about a tenth of BA's time).
+template <class D>
+ARCIK_INLINE void flyLanes(int j, double f, double step, bool walk, const double* xi, const double* vi,
+                           const double* ei, const double* best, const double* lo, const double* hi,
+                           const double* range, double* ci, double* vn) {
+  using detail::blend;
+  using detail::loadLanes;
+  const D xj = loadLanes<D>(xi + j), bj = loadLanes<D>(best + j), loj = loadLanes<D>(lo + j), hij = loadLanes<D>(hi + j);
+  const D vj = loadLanes<D>(vi + j) + (xj - bj) * f;
+  const D c = xj + vj;
+  // Absorbing walls (as PsoSolver): a flight leaving the box drops that velocity component.
+  // Yang's simplebounds keeps it; with f >= 0 the term (x_i - x*) f pushes away from x*, so a
+  // kept velocity grows until every flight lands on the same corner of the box.
+  detail::storeLanes(vn + j, blend((c < loj) | (c > hij), D{}, vj));
+  const D walked = bj + loadLanes<D>(ei + j) * step * loadLanes<D>(range + j);
+  // Yang's simplebounds: every candidate, flown or walked, is clamped into the box.
+  const D chosen = blend((D{} + static_cast<double>(walk)) != 0.0, walked, c);
+  detail::storeLanes(ci + j, detail::minOf(detail::maxOf(chosen, loj), hij));
+}
+
+}  // namespace
+
 void BatSolver::search(detail::Search& s) const {
   const int n = s.populationSize(), d = s.dim();
   auto& rng = s.rng();
@@ -78,17 +105,9 @@ void BatSolver::search(detail::Search& s) const {
       const double* ei = eps.data() + static_cast<std::ptrdiff_t>(i) * d;
       double* ci = cand.data() + static_cast<std::ptrdiff_t>(i) * d;
       double* vn = vnew.data() + static_cast<std::ptrdiff_t>(i) * d;
-      for (int j = 0; j < d; ++j) {
-        const double vj = vi[j] + (xi[j] - best[j]) * f;
-        const double c = xi[j] + vj;
-        // Absorbing walls (as PsoSolver): a flight leaving the box drops that velocity component.
-        // Yang's simplebounds keeps it; with f >= 0 the term (x_i - x*) f pushes away from x*, so
-        // a kept velocity grows until every flight lands on the same corner of the box.
-        vn[j] = detail::select((c < lo[j]) | (c > hi[j]), 0.0, vj);
-        const double walked = best[j] + ei[j] * step * range[j];
-        // Yang's simplebounds: every candidate, flown or walked, is clamped into the box.
-        ci[j] = std::min(std::max(detail::select(walk, walked, c), lo[j]), hi[j]);
-      }
+      int j = 0;
+      for (; j + 2 <= d; j += 2) flyLanes<detail::Double2>(j, f, step, walk, xi, vi, ei, best.data(), lo, hi, range, ci, vn);
+      if (j < d) flyLanes<double>(j, f, step, walk, xi, vi, ei, best.data(), lo, hi, range, ci, vn);
     };
     for (int first = 0; first < n;) {
       const int m = std::min(window, n - first);
