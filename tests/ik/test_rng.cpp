@@ -31,7 +31,7 @@ TEST_CASE("the ziggurat's layers all have area V", "[rng]") {
     INFO("layer " << i);
     REQUIRE(z.x[i + 1] < z.x[i]);
     CHECK(z.f[i] == Approx(density(z.x[i])).epsilon(1e-15));
-    // The top layer closes the recursion: its area comes out as V to V's 12 digits.
+    // The top layer closes the recursion: its area comes out as V to 1e-9 (V has 12 digits).
     CHECK(z.x[i] * (z.f[i + 1] - z.f[i]) == Approx(v).epsilon(1e-8));
   }
 }
@@ -43,7 +43,7 @@ TEST_CASE("normal() draws the standard normal", "[rng]") {
   // Bins of width 0.25 on [-4, 4] and the two tails beyond.
   const double lo = -4.0, width = 0.25;
   const int bins = 32;
-  std::vector<long> count(bins + 2, 0);
+  std::vector<long> count(bins + 2, 0), fine(81, 0);
   long beyond_r = 0, nonfinite = 0;
   for (int k = 0; k < n; ++k) {
     const double x = rng.normal();
@@ -53,6 +53,7 @@ TEST_CASE("normal() draws the standard normal", "[rng]") {
     s4 += x * x * x * x;
     const int b = x < lo ? 0 : x >= -lo ? bins + 1 : 1 + static_cast<int>((x - lo) / width);
     ++count[static_cast<std::size_t>(b)];
+    ++fine[static_cast<std::size_t>(std::abs(x) < 0.4 ? std::min(79, static_cast<int>((x + 0.4) / 0.01)) : 80)];
     beyond_r += std::abs(x) > Rng::Ziggurat::kR;
   }
   REQUIRE(nonfinite == 0);
@@ -72,6 +73,18 @@ TEST_CASE("normal() draws the standard normal", "[rng]") {
   }
   INFO("chi-square " << chi2);
   CHECK(chi2 < 80.0);
+  // Finely near 0, where the top layers' wedges decide (a top layer accepted without its wedge
+  // test moves 0.13 % of the mass there and passed the coarse bins above): 80 bins of width
+  // 0.01 on [-0.4, 0.4] and the rest; 80 degrees of freedom, mean 80, sd 12.6, P(> 145) < 1e-6.
+  double chi2_fine = 0.0;
+  for (int b = 0; b <= 80; ++b) {
+    const double a = -0.4 + 0.01 * b, c = a + 0.01;
+    const double p = b < 80 ? normalCdf(c) - normalCdf(a) : 1.0 - (normalCdf(0.4) - normalCdf(-0.4));
+    const double d = static_cast<double>(fine[static_cast<std::size_t>(b)]) - n * p;
+    chi2_fine += d * d / (n * p);
+  }
+  INFO("fine chi-square " << chi2_fine);
+  CHECK(chi2_fine < 145.0);
   // The tail sampler's share: P(|x| > R) = erfc(R / sqrt 2), about 2.6e-4 (about 1030 draws here).
   const double p = std::erfc(Rng::Ziggurat::kR / std::sqrt(2.0));
   CHECK(std::abs(static_cast<double>(beyond_r) - n * p) < 5.0 * std::sqrt(n * p));

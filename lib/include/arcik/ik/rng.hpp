@@ -1,7 +1,8 @@
 #pragma once
 // The random source of every solver: xoshiro256++ (Blackman & Vigna 2018) seeded by splitmix64,
 // with its own uniform and normal transforms so results are bit-identical across standard
-// libraries (std:: distributions are implementation-defined).
+// libraries (std:: distributions are implementation-defined). normal() does call libm's exp and
+// log: once for its tables, and in its rare wedge and tail draws.
 
 #include <cmath>
 #include <cstdint>
@@ -48,7 +49,7 @@ class Rng {
   }
   // Standard normal: the ziggurat of Marsaglia & Tsang (2000) with 256 layers. One draw of
   // next() gives the layer (its low 8 bits) and a signed 53-bit uniform (its high bits); about
-  // 99 % of draws end there with one multiplication and one comparison. The rest test a wedge
+  // 98.5 % of draws end there with one multiplication and one comparison. The rest test a wedge
   // (one exp) or sample the tail beyond R (Marsaglia 1964, two logs). 2.8x faster here than the
   // polar method it replaced (10.8 -> 3.9 ns per normal, one micro-benchmark run), which took
   // two uniforms, a log, a square root and a division per pair and rejected 21 % of the pairs.

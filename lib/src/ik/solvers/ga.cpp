@@ -138,7 +138,7 @@ struct GaBreeding {
   double* const* child2 = nullptr;
   const double *sbx_u = nullptr, *crossed = nullptr, *coin = nullptr, *v1 = nullptr, *v2 = nullptr;
   // A child's variable drawn for mutation: where it is, its draw, its index. Room for every
-  // variable of every child, plus one (the list is written before its count advances).
+  // variable of every child (each entry is written at the count so far, then kept or not).
   struct Mutation {
     double* value;
     double v;
@@ -148,7 +148,7 @@ struct GaBreeding {
 };
 
 // The crossover of pair k's variables j.. on lanes of D; the children's variables drawn for a
-// mutation are listed in g.todo for mutateAll.
+// mutation are listed in g.todo for mutateLanes (breedAll runs both).
 template <class D>
 ARCIK_INLINE void crossLanes(const GaBreeding& g, int k, int j, int& todo) {
   using detail::loadLanes;
@@ -241,7 +241,7 @@ struct BreedingBuffers {
   BreedingBuffers(int d, int pairs, double pm, const double* lb, const double* ub, const double* inv_range,
                   const EtaPower& eta_c, const EtaPower& eta_m)
       : sbx_u(cells(d, pairs)), crossed(sbx_u.size()), coin(sbx_u.size()), v1(sbx_u.size()), v2(sbx_u.size()),
-        parent1(pairs), parent2(pairs), child1(pairs), child2(pairs), todo(2 * sbx_u.size() + 1) {
+        parent1(pairs), parent2(pairs), child1(pairs), child2(pairs), todo(2 * sbx_u.size()) {
     view.d = d;
     view.pairs = pairs;
     view.lb = lb;
