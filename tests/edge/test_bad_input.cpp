@@ -190,3 +190,87 @@ TEST_CASE("E11 absurd but valid solver budgets end by the other limits", "[error
   g.crossover_probability = 2.0;
   CHECK_THROWS_AS(GaSolver(g), ParameterError);
 }
+
+TEST_CASE("E23 every length, radius, size, margin, weight and tolerance is bounded in the API", "[errors][edge]") {
+  // Up to the limit the arithmetic is honest: a capsule of 1e9 mm through the robot collides
+  // (one of 1e155 vanished: its squared length overflowed).
+  const Eigen::Isometry3d across(Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitY()) *
+                                 Eigen::Translation3d(-100, 0, 0));
+  Eigen::Isometry3d at = Eigen::Isometry3d::Identity();
+  at.translation() = Eigen::Vector3d(0, 0, 100);
+  at.linear() = across.linear();
+  const auto checker = std::make_shared<CollisionChecker>(
+      dcmSCdcr(5.0), std::make_shared<CollisionWorld>(std::vector<Obstacle>{Obstacle::capsule(at, 5.0, 1e9)}));
+  auto scratch = checker->makeScratch();
+  const double c = checker->clearance(Eigen::VectorXd::Zero(4), scratch);
+  CHECK(std::isfinite(c));
+  CHECK(c < 0.0);
+  CHECK_THROWS_WITH(Obstacle::capsule(at, 5.0, 1e155).validate(), Catch::Contains("Obstacle::length") &&
+                                                                       Catch::Contains("[0, 1e9] mm (got 1e+155)"));
+  CHECK_THROWS_AS(CollisionWorld({Obstacle::capsule(at, 5.0, 1e155)}), ParameterError);
+  CHECK_THROWS_WITH(Obstacle::sphere({0, 0, 0}, 2e9).validate(), Catch::StartsWith("Obstacle::radius"));
+  CHECK_THROWS_WITH(Obstacle::box(at, {1, 1e10, 1}).validate(), Catch::StartsWith("Obstacle::size"));
+  CHECK_THROWS_WITH(Obstacle::cylinder(at, 1, 1e10).validate(), Catch::StartsWith("Obstacle::length"));
+  CHECK_THROWS_WITH(Obstacle::sphere({0, 2e9, 0}, 1).validate(), Catch::StartsWith("Obstacle::pose"));
+  auto far_mesh = std::make_shared<TriangleMesh>();
+  far_mesh->vertices = {{0, 0, 0}, {1, 0, 0}, {0, 2e9, 0}};
+  far_mesh->triangles = {{0, 1, 2}};
+  CHECK_THROWS_WITH(Obstacle::fromMesh(Eigen::Isometry3d::Identity(), far_mesh).validate(),
+                    Catch::Contains("beyond +-1e9 mm"));
+  CollisionOptions co;
+  co.safety_margin = 1e10;
+  CHECK_THROWS_WITH(co.validate(), Catch::StartsWith("CollisionOptions::safety_margin"));
+  co = CollisionOptions();
+  co.penalty_weight = 1e13;
+  CHECK_THROWS_WITH(co.validate(), Catch::StartsWith("CollisionOptions::penalty_weight"));
+  // Sections: lengths in [1e-6, 1e9] mm, radii up to 1e9 mm (1e300 was solved, then failed).
+  for (const double bad : {1e300, 2e9, 1e-9, 1e-300}) {
+    Section s;
+    s.length = bad;
+    CHECK_THROWS_WITH(Robot({s}), Catch::Contains("section 1: length must be in [1e-6, 1e9] mm"));
+  }
+  Section s;
+  s.radius = 1e10;
+  CHECK_THROWS_AS(Robot({s}), ModelError);
+  s = Section();
+  s.length = 1e9;
+  CHECK_NOTHROW(Robot({s}));
+  // Options.
+  SolveOptions o;
+  o.tolerance_mm = 1e10;
+  CHECK_THROWS_WITH(o.validate(dcmSCdcr()), Catch::StartsWith("SolveOptions::tolerance_mm"));
+  PlannerOptions po;
+  po.motion_tolerance_mm = 1e-300;
+  CHECK_THROWS_WITH(po.validate(), Catch::StartsWith("PlannerOptions::motion_tolerance_mm"));
+  po = PlannerOptions();
+  po.waypoint_spacing_rad = 1e-300;  // distance / spacing would overflow the int step count
+  CHECK_THROWS_WITH(po.validate(), Catch::StartsWith("PlannerOptions::waypoint_spacing_rad"));
+  po = PlannerOptions();
+  po.goal.tolerance_mm = 1e10;
+  CHECK_THROWS_WITH(po.validate(), Catch::StartsWith("IkGoalOptions::tolerance_mm"));
+  ChainOptions ch;
+  ch.closeness_weight = 1e300;
+  CHECK_THROWS_WITH(ch.validate(), Catch::StartsWith("ChainOptions::closeness_weight"));
+}
+
+TEST_CASE("E23 the largest valid sizes give finite objectives, never null", "[errors][edge]") {
+  // A scene at every limit: sections of 1e9 mm would not reach; obstacles of 1e9 mm; margin
+  // 1e9 mm and weight 1e12: every cost part finite.
+  const Scene scene = parseScene(
+      "robot: {preset: dcm_s_cdcr, radius: 1e9}\n"
+      "obstacles:\n"
+      "  - {type: capsule, center: [0, 0, 100], radius: 1e9, length: 1e9, rpy: [0, 1.5707963, 0]}\n"
+      "  - {type: box, center: [1e9, 1e9, 1e9], size: [1e9, 1e9, 1e9]}\n"
+      "goal: {position: [1e9, 0, 0], tolerance: 1e9}\n"
+      "solver: {name: pso, iterations: 3, population: 8}\n"
+      "collision: {safety_margin: 1e9, penalty_weight: 1e12, capsules_per_section: 2}\n",
+      "limits.yaml");
+  const SceneSetup setup = makeSceneSetup(scene);
+  SceneRunPlan plan = scenePlan(scene);
+  plan.runs = 1;
+  const auto runs = runScene(setup, plan);
+  REQUIRE(runs.size() == 1);
+  CHECK(std::isfinite(runs[0].result.ik.objective));
+  CHECK(std::isfinite(runs[0].result.ik.error_mm));
+  CHECK(std::isfinite(runs[0].obstacle_clearance_mm));
+}

@@ -1,5 +1,6 @@
 #include "arcik/collision/obstacle.hpp"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdint>
@@ -11,6 +12,7 @@
 #include <sstream>
 
 #include "arcik/errors.hpp"
+#include "arcik/limits.hpp"
 
 namespace arcik {
 
@@ -79,14 +81,19 @@ std::string num(double v) {
   return s.str();
 }
 
+// Sizes up to kMaxMillimetres: larger ones make squared distances overflow (a capsule of
+// length 1e155 vanishes).
 void requirePositive(const Obstacle& o, double v, const char* field, const char* what) {
-  require(std::isfinite(v) && v > 0.0, field, who(o) + what + " must be a finite number > 0 mm (got " + num(v) + ")");
+  require(std::isfinite(v) && v > 0.0 && v <= kMaxMillimetres, field,
+          who(o) + what + " must be a finite number in (0, 1e9] mm (got " + num(v) + ")");
 }
 
 }  // namespace
 
 void Obstacle::validate() const {
   require(pose.matrix().allFinite(), "Obstacle::pose", who(*this) + "must be finite");
+  require(pose.translation().cwiseAbs().maxCoeff() <= kMaxMillimetres, "Obstacle::pose",
+          who(*this) + "position must be within +-1e9 mm (got " + num(pose.translation().cwiseAbs().maxCoeff()) + ")");
   const Eigen::Matrix3d r = pose.linear();
   require((r.transpose() * r - Eigen::Matrix3d::Identity()).norm() < 1e-6 && r.determinant() > 0.0,
           "Obstacle::pose", who(*this) + "orientation must be a rotation (orthonormal, det +1)");
@@ -104,14 +111,18 @@ void Obstacle::validate() const {
     case ShapeType::Capsule:
       requirePositive(*this, radius, "Obstacle::radius", "radius");
       // A capsule of length 0 is a sphere: allowed.
-      require(std::isfinite(length) && length >= 0.0, "Obstacle::length",
-              who(*this) + "length must be a finite number >= 0 mm (got " + num(length) + ")");
+      require(std::isfinite(length) && length >= 0.0 && length <= kMaxMillimetres, "Obstacle::length",
+              who(*this) + "length must be a finite number in [0, 1e9] mm (got " + num(length) + ")");
       break;
     case ShapeType::Mesh: {
       require(mesh != nullptr, "Obstacle::mesh", who(*this) + "no mesh given");
       require(!mesh->vertices.empty() && !mesh->triangles.empty(), "Obstacle::mesh", who(*this) + "the mesh is empty");
       const int nv = static_cast<int>(mesh->vertices.size());
-      for (const auto& v : mesh->vertices) require(v.allFinite(), "Obstacle::mesh", who(*this) + "a vertex is not finite");
+      for (const auto& v : mesh->vertices) {
+        require(v.allFinite(), "Obstacle::mesh", who(*this) + "a vertex is not finite");
+        require(v.cwiseAbs().maxCoeff() <= kMaxMillimetres, "Obstacle::mesh",
+                who(*this) + "a vertex is beyond +-1e9 mm (" + num(v.cwiseAbs().maxCoeff()) + ")");
+      }
       for (const auto& t : mesh->triangles)
         require(t.minCoeff() >= 0 && t.maxCoeff() < nv, "Obstacle::mesh",
                 who(*this) + "a triangle indexes a vertex outside [0, " + std::to_string(nv - 1) + "]");
@@ -149,6 +160,9 @@ class MeshBuilder {
       // A finite vertex times a finite scale can still overflow (3e38 f32 * 1e300).
       if (!p.allFinite())
         stlError(path_, "triangle " + std::to_string(facets_) + " has a vertex that is not finite once scaled");
+      if (p.cwiseAbs().maxCoeff() > kMaxMillimetres)
+        stlError(path_, "triangle " + std::to_string(facets_) + " has a vertex beyond +-1e9 mm once scaled (" +
+                            num(p.cwiseAbs().maxCoeff()) + " mm)");
       t[i] = index(p);
     }
     ++facets_;
@@ -175,13 +189,20 @@ class MeshBuilder {
   int facets_ = 0;
 };
 
+// The size must be exactly 84 + 50 n for the n triangles the header announces: a file with
+// more bytes than announced holds triangles that would be dropped silently.
 void readBinaryStl(const std::string& path, const std::string& data, MeshBuilder& mb) {
   std::uint32_t n = 0;
   std::memcpy(&n, data.data() + 80, 4);  // little-endian by the format; x86 and ARM are too
   const std::size_t need = 84 + 50 * static_cast<std::size_t>(n);
-  if (data.size() < need)
-    stlError(path, "truncated binary STL: the header announces " + std::to_string(n) + " triangles (" +
-                       std::to_string(need) + " bytes) but the file has " + std::to_string(data.size()) + " bytes");
+  if (data.size() != need) {
+    const std::size_t room = (data.size() - 84) / 50, rest = (data.size() - 84) % 50;
+    stlError(path, std::string(data.size() < need ? "truncated binary STL" : "binary STL with trailing data") +
+                       ": the header announces " + std::to_string(n) + " triangles (" + std::to_string(need) +
+                       " bytes) but the file has " + std::to_string(data.size()) + " bytes (" +
+                       std::to_string(room) + " triangles" + (rest ? " and " + std::to_string(rest) + " bytes" : "") +
+                       ")");
+  }
   for (std::uint32_t i = 0; i < n; ++i) {
     const char* f = data.data() + 84 + 50 * static_cast<std::size_t>(i) + 12;  // skip the normal
     std::array<Eigen::Vector3d, 3> v;
@@ -196,12 +217,15 @@ void readBinaryStl(const std::string& path, const std::string& data, MeshBuilder
   }
 }
 
+// One or more `solid [name] ... endsolid [name]` blocks, all kept (exporters write one block per
+// part). The names are not compared. Between blocks only blank lines may appear; the last block
+// must end with `endsolid`.
 void readAsciiStl(const std::string& path, const std::string& data, MeshBuilder& mb) {
   std::istringstream in(data);
   std::string line;
-  int line_no = 0, in_facet = 0;
+  int line_no = 0, in_facet = 0, solids = 0;
   std::array<Eigen::Vector3d, 3> v;
-  bool ended = false;
+  bool in_solid = false;
   auto fail = [&](const std::string& what) {
     // A last line without its newline was cut off: say so rather than only what broke.
     const std::string cut = in.eof() ? "truncated ASCII STL, " : "";
@@ -212,7 +236,17 @@ void readAsciiStl(const std::string& path, const std::string& data, MeshBuilder&
     std::istringstream ls(line);
     std::string word;
     if (!(ls >> word)) continue;
-    if (word == "solid" || word == "outer" || word == "endloop") continue;
+    if (word.size() > 32) word = word.substr(0, 32) + "...";  // echoed below
+    if (word == "solid") {
+      if (in_solid) fail("'solid' inside solid " + std::to_string(solids) + " (its 'endsolid' is missing)");
+      in_solid = true;
+      ++solids;
+      continue;
+    }
+    if (!in_solid)
+      fail("unexpected '" + word + "' after the 'endsolid' of solid " + std::to_string(solids) +
+           " (only another 'solid' may follow)");
+    if (word == "outer" || word == "endloop") continue;
     if (word == "facet") {
       if (in_facet) fail("'facet' inside a facet");
       in_facet = 1;
@@ -230,18 +264,19 @@ void readAsciiStl(const std::string& path, const std::string& data, MeshBuilder&
       in_facet = 0;
     } else if (word == "endsolid") {
       if (in_facet) fail("'endsolid' inside a facet");
-      ended = true;
-      break;
+      in_solid = false;
     } else {
       fail("unexpected '" + word + "'");
     }
   }
-  if (!ended) stlError(path, "truncated ASCII STL: no 'endsolid'" + std::string(in_facet ? " (inside a facet)" : ""));
+  if (in_solid)
+    stlError(path, "truncated ASCII STL: no 'endsolid' for solid " + std::to_string(solids) +
+                       std::string(in_facet ? " (inside a facet)" : ""));
 }
 
 void requireScale(const std::string& path, double scale) {
-  if (!(std::isfinite(scale) && scale > 0.0))
-    throw ParameterError("scale", "STL file '" + path + "': scale must be a finite number > 0 (got " + num(scale) + ")");
+  if (!(std::isfinite(scale) && scale > 0.0 && scale <= kMaxMeshScale))
+    throw ParameterError("scale", "STL file '" + path + "': scale must be a finite number in (0, 1e9] (got " + num(scale) + ")");
 }
 
 }  // namespace
@@ -271,8 +306,13 @@ TriangleMesh parseStl(const std::string& data, const std::string& path, double s
     std::memcpy(&n, data.data() + 80, 4);
     binary = data.size() == 84 + 50 * static_cast<std::size_t>(n);
   }
-  // ASCII STL never holds a NUL byte; binary files (even when their header says "solid") do.
-  const bool starts_solid = data.compare(0, 5, "solid") == 0 && data.find('\0') == std::string::npos;
+  // ASCII STL is text: no NUL or other control bytes but whitespace. Binary files (even when
+  // their header says "solid") hold them in their counts and coordinates.
+  const bool text = std::none_of(data.begin(), data.end(), [](char ch) {
+    const auto c = static_cast<unsigned char>(ch);
+    return c < 0x20 && c != '\t' && c != '\n' && c != '\r' && c != '\f' && c != '\v';
+  });
+  const bool starts_solid = data.compare(0, 5, "solid") == 0 && text;
   if (binary || !starts_solid) {
     if (data.size() < 84) stlError(path, "too short for a binary STL (" + std::to_string(data.size()) + " bytes) and not ASCII");
     readBinaryStl(path, data, mb);

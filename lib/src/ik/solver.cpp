@@ -4,6 +4,7 @@
 #include <cstdio>
 
 #include "arcik/errors.hpp"
+#include "arcik/limits.hpp"
 #include "arcik/ik/search.hpp"
 
 namespace arcik {
@@ -15,8 +16,8 @@ void SolveOptions::validate(const Robot& robot) const {
   require(max_evaluations >= 0, "SolveOptions::max_evaluations", "must be >= 0 (0 = no cap)");
   require(std::isfinite(time_limit_ms) && time_limit_ms >= 0.0, "SolveOptions::time_limit_ms",
           "must be a finite number >= 0 (0 = no limit)");
-  require(std::isfinite(tolerance_mm) && tolerance_mm >= 0.0, "SolveOptions::tolerance_mm",
-          "must be a finite number >= 0");
+  require(std::isfinite(tolerance_mm) && tolerance_mm >= 0.0 && tolerance_mm <= kMaxMillimetres,
+          "SolveOptions::tolerance_mm", "must be a finite number in [0, 1e9] mm");
   if (initial_guess) {
     require(initial_guess->size() == robot.numVariables(), "SolveOptions::initial_guess",
             "has " + std::to_string(initial_guess->size()) + " entries; the robot has " +

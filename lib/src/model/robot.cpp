@@ -4,23 +4,35 @@
 #include <sstream>
 
 #include "arcik/errors.hpp"
+#include "arcik/limits.hpp"
 
 namespace arcik {
 namespace {
+
+std::string num(double x) {
+  std::ostringstream s;
+  s << x;
+  return s.str();
+}
 
 std::string where(std::size_t k) { return "section " + std::to_string(k + 1) + ": "; }
 
 void checkSection(const Section& s, std::size_t k) {
   auto fail = [&](const std::string& what) { throw ModelError(where(k) + what); };
+  // Bounded both ways (arcik/limits.hpp): 1e300 mm overflows squared positions, 1e-300 mm the
+  // curvature theta / length.
   if (!std::isfinite(s.length) || s.length <= 0.0)
-    fail("length must be a finite number > 0 mm (got " + std::to_string(s.length) + ")");
+    fail("length must be a finite number > 0 mm (got " + num(s.length) + ")");
+  if (s.length < kMinSectionLengthMm || s.length > kMaxMillimetres)
+    fail("length must be in [1e-6, 1e9] mm (got " + num(s.length) + ")");
   if (!std::isfinite(s.phi)) fail("phi must be finite");
   if (!std::isfinite(s.theta_min) || !std::isfinite(s.theta_max))
     fail("theta bounds must be finite");
   if (!(s.theta_min < s.theta_max))
     fail("theta_min must be < theta_max (got " + std::to_string(s.theta_min) + " >= " +
          std::to_string(s.theta_max) + ")");
-  if (!std::isfinite(s.radius) || s.radius < 0.0) fail("radius must be a finite number >= 0 mm");
+  if (!std::isfinite(s.radius) || s.radius < 0.0 || s.radius > kMaxMillimetres)
+    fail("radius must be a finite number in [0, 1e9] mm (got " + num(s.radius) + ")");
   if (s.phi_free) {
     if (!std::isfinite(s.phi_min) || !std::isfinite(s.phi_max)) fail("phi bounds must be finite");
     if (!(s.phi_min < s.phi_max)) fail("phi_min must be < phi_max");

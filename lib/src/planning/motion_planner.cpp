@@ -16,6 +16,7 @@
 
 #include "arcik/collision/collision_penalty.hpp"
 #include "arcik/errors.hpp"
+#include "arcik/limits.hpp"
 #include "arcik/ik/closeness_term.hpp"
 #include "arcik/ik/collision_aware.hpp"
 #include "arcik/kinematics/forward_kinematics.hpp"
@@ -71,10 +72,13 @@ std::string startProblem(const MotionPlanner& mp, const Eigen::VectorXd& q) {
 
 void PlannerOptions::validate() const {
   require(std::isfinite(time_limit_s) && time_limit_s > 0.0, "PlannerOptions::time_limit_s", "must be > 0");
-  require(std::isfinite(waypoint_spacing_rad) && waypoint_spacing_rad > 0.0, "PlannerOptions::waypoint_spacing_rad",
-          "must be > 0");
-  require(std::isfinite(motion_tolerance_mm) && motion_tolerance_mm > 0.0, "PlannerOptions::motion_tolerance_mm",
-          "must be > 0");
+  // Bounded below so that the step counts (distance / spacing) stay within int (arcik/limits.hpp).
+  require(std::isfinite(waypoint_spacing_rad) && waypoint_spacing_rad >= kMinWaypointSpacingRad &&
+              waypoint_spacing_rad <= kMaxWaypointSpacingRad,
+          "PlannerOptions::waypoint_spacing_rad", "must be in [1e-6, 1e3] rad");
+  require(std::isfinite(motion_tolerance_mm) && motion_tolerance_mm >= kMinMotionToleranceMm &&
+              motion_tolerance_mm <= kMaxMillimetres,
+          "PlannerOptions::motion_tolerance_mm", "must be in [1e-6, 1e9] mm");
   goal.validate();
   bool known = false;
   std::string key;
@@ -89,7 +93,8 @@ void PlannerOptions::validate() const {
 }
 
 void ChainOptions::validate() const {
-  require(std::isfinite(closeness_weight) && closeness_weight > 0.0, "ChainOptions::closeness_weight", "must be > 0");
+  require(std::isfinite(closeness_weight) && closeness_weight > 0.0 && closeness_weight <= kMaxWeight,
+          "ChainOptions::closeness_weight", "must be in (0, 1e12]");
   require(candidates >= 1, "ChainOptions::candidates", "must be >= 1");
 }
 
