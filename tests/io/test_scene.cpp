@@ -1,5 +1,7 @@
 #include <catch2/catch.hpp>
+#include <chrono>
 #include <cmath>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -338,9 +340,49 @@ TEST_CASE("every broken scene gives the expected file:line:col: key: message", "
       {"negative_tolerance.yaml", "2:45: goal.tolerance: must be >= 0 (got -0.01)"},
       {"non_integer_population.yaml", "3:33: solver.population: expected an integer, got '20.5'"},
       {"population_too_small.yaml", "4:15: solver.population: must be an integer in [2, 1000000] (got 1)"},
-      {"negative_seed.yaml", "3:16: solver.seed: expected an integer in [0, 18446744073709551615], got '-1'"},
+      {"negative_seed.yaml", "3:16: solver.seed: must be an integer in [0, 18446744073709551615] (got -1)"},
       {"bad_boolean.yaml", "5:19: collision.self_collision: expected true or false, got 'maybe'"},
       {"zero_capsules.yaml", "3:35: collision.capsules_per_section: must be an integer in [1, 1000] (got 0)"},
+      // E23 every scalar bounded
+      {"huge_capsule_length.yaml", "4:61: obstacles[0].length: must be <= 1e9 mm (got 1e+155)"},
+      {"huge_section_length.yaml", "4:16: robot.sections[0].length: must be <= 1e9 mm (got 1e+300)"},
+      {"tiny_section_length.yaml", "5:16: robot.sections[1].length: must be >= 1e-6 mm (got 1e-09)"},
+      {"huge_robot_radius.yaml", "1:37: robot.radius: must be <= 1e9 mm (got 2e+09)"},
+      {"huge_box_size.yaml", "3:49: obstacles[0].size[1]: must be <= 1e9 mm (got 1e+12)"},
+      {"huge_mesh_scale.yaml", "3:66: obstacles[0].scale: must be <= 1e9 (got 1e+10)"},
+      {"huge_tolerance.yaml", "2:45: goal.tolerance: must be <= 1e9 mm (got 1e+10)"},
+      {"huge_safety_margin.yaml", "3:28: collision.safety_margin: must be <= 1e9 mm (got 1e+30)"},
+      {"huge_penalty_weight.yaml", "3:29: collision.penalty_weight: must be <= 1e12 (got 1e+13)"},
+      {"planning_huge_time_limit.yaml", "4:24: planning.time_limit: must be <= 1e6 s (got 1e+308)"},
+      {"huge_solver_time_limit.yaml", "3:25: solver.time_limit_ms: must be <= 1e9 ms (got 1e+308)"},
+      {"planning_tiny_motion_tolerance.yaml", "3:30: planning.motion_tolerance: must be >= 1e-6 mm (got 1e-300)"},
+      {"planning_tiny_waypoint_spacing.yaml", "4:30: planning.waypoint_spacing: must be >= 1e-6 rad (got 1e-300)"},
+      {"planning_huge_closeness_weight.yaml",
+       "3:30: planning.closeness_weight: must be <= 1e12 mm^2/rad^2 (got 1e+300)"},
+      // E24 numbers as written: tags, underflow, overflow, integers, booleans
+      {"tagged_string_number.yaml",
+       "4:50: obstacles[0].radius: expected a number, got '20' with the tag !!str (write numbers and booleans without tags)"},
+      {"tagged_float_number.yaml", "4:50: obstacles[0].radius: expected a number, got '1' with the tag !!float"},
+      {"tagged_boolean.yaml", "3:29: collision.self_collision: expected true or false, got 'true' with the tag !custom"},
+      {"tagged_name.yaml", "3:26: obstacles[0].name: expected a name, got '5' with the tag !!int"},
+      {"underflow_number.yaml", "4:50: obstacles[0].radius: 1e-400 underflows to 0 (non-zero numbers must be at least"},
+      {"subnormal_number.yaml", "3:50: obstacles[0].radius: 1e-310 underflows to 0"},
+      {"overflow_number.yaml", "3:23: goal.position[1]: 1e400 is too large for a number (the largest is about 1.8e308)"},
+      {"huge_seed.yaml",
+       "4:16: solver.seed: must be an integer in [0, 18446744073709551615] (got 18446744073709551616)"},
+      {"exponent_population.yaml",
+       "3:22: solver.population: expected an integer, got '1e3' (integers are written with digits only"},
+      {"hex_integer.yaml", "3:22: solver.iterations: expected an integer, got '0x10' (integers are written in decimal)"},
+      {"leading_zero_integer.yaml", "4:22: solver.iterations: expected an integer, got '010' (leading zeros are ambiguous"},
+      {"huge_integer.yaml",
+       "3:27: solver.max_evaluations: must be an integer in [0, 9223372036854775807] (got 99999999999999999999999)"},
+      {"yaml11_boolean.yaml", "4:29: collision.self_collision: expected true or false, got 'yes'"},
+      // E25 invalid UTF-8
+      {"latin1_obstacle_name.yaml",
+       "4:26: obstacles[0].name: the value is not valid UTF-8 (byte 0xE9 at offset 3 of 'caf\\xE9')"},
+      {"latin1_robot_name.yaml", "1:35: robot.name: the value is not valid UTF-8 (byte 0xF6 at offset 1 of 'r\\xF6bot')"},
+      {"latin1_key.yaml", "3:13: collision.safety_m\\xE4rgin: this key is not valid UTF-8 (byte 0xE4 at offset 8"},
+      {"truncated_utf8_value.yaml", "4:21: planning.planner: the value is not valid UTF-8 (byte 0xC3 at offset 3"},
   };
 
   std::set<std::string> listed;
@@ -441,4 +483,132 @@ planning:
   CHECK(p.options.goal.solve.iterations == 50);
   CHECK(p.chain.solve.seed == 3);
   CHECK_FALSE(parseScene("robot: {preset: dcm_s_cdcr}\ngoal: {position: [0, 0, 300]}\n", "x.yaml").planning.enabled);
+}
+
+// ---------------------------------------------------------------------------------------------
+// Hostile input (docs/errors.md E23-E29): the broken scenes above hold one file per case; the
+// cases here need generated text (multi-MB words) or check what is accepted.
+
+TEST_CASE("E24 numbers, integers and booleans are read as written", "[scene]") {
+  const std::string head = "robot: {preset: dcm_s_cdcr}\ngoal: {position: [0, 0, 300]}\n";
+  const auto radius = [&](const std::string& r) {
+    return parseScene(head + "obstacles: [{type: sphere, center: [0, 0, 0], radius: " + r + "}]\n", "n.yaml")
+        .obstacles[0]
+        .radius;
+  };
+  CHECK(radius("1E3") == 1000.0);
+  CHECK(radius(".5") == 0.5);
+  CHECK(radius("+2.") == 2.0);
+  CHECK(radius("1e9") == 1e9);                         // the limit itself
+  CHECK(radius("2.2250738585072014e-308") == 2.2250738585072014e-308);  // the smallest normal double
+  CHECK_THAT(errorOf(head + "obstacles: [{type: sphere, center: [0, 0, 0], radius: -0}]\n").what(),
+             Catch::Contains("radius: must be > 0 (got -0)"));
+  CHECK_THAT(errorOf(head + "obstacles: [{type: sphere, center: [0, 0, 0], radius: 1_000}]\n").what(),
+             Catch::Contains("expected a number, got '1_000'"));
+  CHECK_THAT(errorOf(head + "obstacles: [{type: sphere, center: [0, 0, 0], radius: 0x10}]\n").what(),
+             Catch::Contains("expected a number, got '0x10'"));
+  CHECK_THAT(errorOf(head + "obstacles: [{type: sphere, center: [0, 0, 0], radius: -1e400}]\n").what(),
+             Catch::Contains("-1e400 is too large for a number"));
+  CHECK_THAT(errorOf(head + "obstacles: [{type: sphere, center: [0, 0, 0], radius: 0.0000001e-400}]\n").what(),
+             Catch::Contains("underflows to 0"));
+  CHECK(radius("1000e-310") == 1e-307);  // a normal double, though written with e-310
+  // Integers: "-0" is 0, the full 64-bit range of seeds, no wrapping beyond it.
+  CHECK(parseScene(head + "solver: {seed: -0}\n", "i.yaml").solver.options.seed == 0);
+  CHECK(parseScene(head + "solver: {seed: +7}\n", "i.yaml").solver.options.seed == 7);
+  CHECK(parseScene(head + "solver: {seed: 18446744073709551615}\n", "i.yaml").solver.options.seed ==
+        18446744073709551615ULL);
+  CHECK(parseScene(head + "solver: {max_evaluations: 9223372036854775807}\n", "i.yaml").solver.options.max_evaluations ==
+        9223372036854775807LL);
+  CHECK_THAT(errorOf(head + "solver: {seed: 99999999999999999999999999999999}\n").what(),
+             Catch::Contains("must be an integer in [0, 18446744073709551615] (got 9999"));
+  CHECK_THAT(errorOf(head + "solver: {population: -9223372036854775809}\n").what(),
+             Catch::Contains("must be an integer in [2, 1000000] (got -9223372036854775809)"));
+  CHECK_THAT(errorOf(head + "solver: {population: 20.0}\n").what(), Catch::Contains("expected an integer, got '20.0'"));
+  CHECK_THAT(errorOf(head + "solver: {population: 0o10}\n").what(), Catch::Contains("written in decimal"));
+  // Booleans: the YAML 1.2 core forms only.
+  for (const char* t : {"true", "True", "TRUE"})
+    CHECK(parseScene(head + "collision: {self_collision: " + t + "}\n", "b.yaml").collision.self_collision);
+  for (const char* f : {"false", "False", "FALSE"})
+    CHECK_FALSE(parseScene(head + "collision: {self_collision: " + f + "}\n", "b.yaml").collision.self_collision);
+  for (const char* bad : {"yes", "no", "on", "off", "y", "n", "1", "0", "!!bool true", "\"true\""})
+    CHECK_THAT(errorOf(head + "collision: {self_collision: " + bad + "}\n").what(),
+               Catch::Contains("collision.self_collision: expected true or false, got "));
+  // Tags: none on numbers, !!str (or none) on names.
+  CHECK_THAT(errorOf(head + "solver: {seed: !!int 5}\n").what(), Catch::Contains("with the tag !!int"));
+  CHECK(parseScene(head + "solver: {name: !!str pso}\n", "t.yaml").solver.name == "pso");
+}
+
+TEST_CASE("E25 names are valid UTF-8: kept when valid, refused with their key when not", "[scene]") {
+  const std::string head = "robot: {preset: dcm_s_cdcr, name: \"caf\xc3\xa9 \xe6\xa9\x9f\xf0\x9f\xa4\x96\"}\n"
+                           "goal: {position: [0, 0, 300]}\n";
+  CHECK(parseScene(head, "u.yaml").robot.name() == "caf\xc3\xa9 \xe6\xa9\x9f\xf0\x9f\xa4\x96");
+  // Overlong forms, surrogates, code points beyond U+10FFFF, stray continuation bytes, a cut sequence.
+  for (const std::string bad : {"\xc0\xaf", "\xed\xa0\x80", "\xf4\x90\x80\x80", "\x80", "ab\xe6\xa9", "\xff"}) {
+    const SceneError e = errorOf(head + "obstacles: [{type: sphere, name: \"" + bad +
+                                 "\", center: [0, 0, 0], radius: 1}]\n");
+    CHECK(e.key() == "obstacles[0].name");
+    CHECK(e.line() == 3);
+    CHECK_THAT(e.message(), Catch::Contains("is not valid UTF-8"));
+    CHECK(detail::invalidUtf8At(e.what()) == std::string::npos);  // the message itself is printable
+  }
+  // In a list, in a key inside a list, in a tag.
+  CHECK(errorOf(head + "start: {theta: [0, 0, \"\xe9\", 0]}\n").key() == "start.theta[2]");
+  CHECK(errorOf(head + "obstacles: [{type: sphere, \xe9: 1}]\n").key() == "obstacles[0].\\xE9");
+  CHECK_THAT(errorOf(head + "solver: {seed: !t\xe9g 5}\n").what(), Catch::Contains("solver.seed: ") && Catch::Contains("not valid UTF-8"));
+}
+
+TEST_CASE("E27 multi-MB words: no suggestion table, bounded echoes, fast", "[scene]") {
+  const std::string head = "robot: {preset: dcm_s_cdcr}\ngoal: {position: [0, 0, 300]}\n";
+  const auto check = [](const std::string& text, const std::string& expected) {
+    const auto t0 = std::chrono::steady_clock::now();
+    const SceneError e = errorOf(text, "big.yaml");
+    const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    INFO(std::string(e.what()).substr(0, 600));
+    CHECK(s < 1.0);
+    CHECK(std::strlen(e.what()) < 400);
+    CHECK(e.message().size() < 400);
+    CHECK(e.key().size() < 200);
+    CHECK_THAT(e.what(), Catch::Contains(expected));
+    CHECK(detail::invalidUtf8At(e.what()) == std::string::npos);
+  };
+  // A 10 MB word anywhere (an obstacle type, a key, a number, a comment) is refused before
+  // parsing: yaml-cpp alone needs seconds for it.
+  const std::string big(10u << 20, 'q');
+  check(head + "obstacles: [{type: " + big + ", center: [0, 0, 0], radius: 1}]\n",
+        "big.yaml:3:20: a word of 10485760 bytes ('qqqq");
+  check(head + big + ": 1\n", "big.yaml:3:1: a word of 10485761 bytes");
+  check(head + "obstacles: [{type: sphere, center: [0, 0, 0], radius: " + std::string(5u << 20, '7') + "}]\n",
+        "a word of 5242880 bytes ('7777");
+  check(head + "# " + big + "\n", "no value in a scene file is longer than 4096 bytes");
+  check(head + "solver: {name: \"" + big + "\"}\n", "big.yaml:3:17: a word of 10485760 bytes");
+  // Words up to that limit reach their own checks: every echo is cut, with its total length.
+  const std::string word(4000, 'q');
+  const std::vector<std::string> texts = {
+      head + "obstacles: [{type: " + word + ", center: [0, 0, 0], radius: 1}]\n",            // unknown type
+      // Keys: yaml-cpp allows implicit keys of up to 1024 characters (longer: a syntax error).
+      head + "obstacles: [{type: sphere, " + word.substr(0, 1000) + ": 1, center: [0, 0, 0], radius: 1}]\n",
+      head + word.substr(0, 1000) + ": 1\n",
+      head + "solver: {name: " + word + "}\n",                                               // unknown solver
+      head + "obstacles: [{type: sphere, center: [0, 0, 0], radius: " + word + "}]\n",       // not a number
+      head + "obstacles: [{type: sphere, center: [0, 0, 0], radius: " + std::string(4000, '7') + "}]\n",
+      head + "solver: {seed: " + std::string(4000, '7') + "}\n",
+      head + "obstacles: [{type: sphere, name: " + word + ", center: [0, 0, 0], radius: 1},\n"
+             "            {type: sphere, name: " + word + ", center: [0, 0, 0], radius: 1}]\n",  // duplicate name
+      head + "obstacles: [{type: sphere, name: " + word.substr(1) + "\xe9, center: [0, 0, 0], radius: 1}]\n",
+      head + "collision: {self_collision: " + word + "}\n",
+      head + "obstacles: [{type: mesh, file: " + word + "}]\n",  // a file name
+  };
+  for (std::size_t i = 0; i < texts.size(); ++i) {
+    INFO("text " << i);
+    check(texts[i], " bytes)");
+  }
+  // A huge display name (the file name) is cut too; file() keeps it.
+  const SceneError e = errorOf("robot: [1]\n", big + ".yaml");
+  CHECK(std::strlen(e.what()) < 800);
+  CHECK(e.file().size() == big.size() + 5);
+  // Short echoes are whole: detail::shown.
+  CHECK(detail::shown("spere") == "spere");
+  CHECK(detail::shown(std::string(100, 'a'), 10) == "aaaaaaaaaa... (100 bytes)");
+  CHECK(detail::shown("a\nb\xe9") == "a\\x0Ab\\xE9");
+  CHECK(detail::shown("\xc3\xa9\xc3\xa9", 3) == "\xc3\xa9... (4 bytes)");  // never cut inside a character
 }

@@ -6,6 +6,8 @@
 #include <algorithm>
 #include <cctype>
 #include <cerrno>
+#include <charconv>
+#include <cstring>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -15,6 +17,7 @@
 #include <sstream>
 
 #include "arcik/ik/solver_factory.hpp"
+#include "arcik/limits.hpp"
 #include "arcik/model/presets.hpp"
 #include "arcik/planning/planner_factory.hpp"
 
@@ -26,9 +29,76 @@ using detail::withoutField;
 
 namespace {
 
+// Echoed input (values, names, keys) is cut to this many bytes: a 10 MB word must not make a
+// 10 MB message. File names, key paths and whole messages have their own, larger bounds.
+constexpr std::size_t kEchoBytes = 64;
+constexpr std::size_t kFileBytes = 512;
+constexpr std::size_t kKeyBytes = 160;
+constexpr std::size_t kMessageBytes = 360;
+constexpr std::size_t kMaxWordBytes = 4096;
+
+// The length of the valid UTF-8 sequence at s[i] (RFC 3629: no overlong forms, no surrogates,
+// at most U+10FFFF), 0 if there is none.
+std::size_t utf8SequenceAt(const std::string& s, std::size_t i) {
+  const auto b = [&](std::size_t k) { return static_cast<unsigned char>(s[k]); };
+  const unsigned char c = b(i);
+  if (c < 0x80) return 1;
+  std::size_t n;
+  unsigned char lo = 0x80, hi = 0xBF;  // the allowed range of the second byte
+  if (c >= 0xC2 && c <= 0xDF) n = 2;
+  else if (c >= 0xE0 && c <= 0xEF) n = 3, lo = c == 0xE0 ? 0xA0 : 0x80, hi = c == 0xED ? 0x9F : 0xBF;
+  else if (c >= 0xF0 && c <= 0xF4) n = 4, lo = c == 0xF0 ? 0x90 : 0x80, hi = c == 0xF4 ? 0x8F : 0xBF;
+  else return 0;
+  if (i + n > s.size() || b(i + 1) < lo || b(i + 1) > hi) return 0;
+  for (std::size_t k = 2; k < n; ++k)
+    if (b(i + k) < 0x80 || b(i + k) > 0xBF) return 0;
+  return n;
+}
+
+}  // namespace
+
+namespace detail {
+
+std::size_t invalidUtf8At(const std::string& s) {
+  for (std::size_t i = 0; i < s.size();) {
+    const std::size_t n = utf8SequenceAt(s, i);
+    if (n == 0) return i;
+    i += n;
+  }
+  return std::string::npos;
+}
+
+std::string shown(const std::string& s, std::size_t max_bytes) {
+  std::string out;
+  std::size_t i = 0;
+  while (i < s.size()) {
+    const std::size_t n = utf8SequenceAt(s, i);
+    const unsigned char c = static_cast<unsigned char>(s[i]);
+    std::string piece;
+    if (n == 0 || c < 0x20 || c == 0x7F) {
+      char buf[8];
+      std::snprintf(buf, sizeof buf, "\\x%02X", static_cast<unsigned>(c));
+      piece = buf;
+    } else {
+      piece = s.substr(i, n);
+    }
+    if (out.size() + piece.size() > max_bytes) break;
+    out += piece;
+    i += n == 0 ? 1 : n;
+  }
+  if (i < s.size()) out += "... (" + std::to_string(s.size()) + " bytes)";
+  return out;
+}
+
+}  // namespace detail
+
+namespace {
+
+using detail::shown;
+
 std::string formatWhat(const std::string& file, int line, int column, const std::string& key,
                        const std::string& message) {
-  std::string s = file;
+  std::string s = shown(file, kFileBytes);
   if (line > 0) s += ":" + std::to_string(line) + ":" + std::to_string(column);
   s += ": ";
   if (!key.empty()) s += key + ": ";
@@ -37,13 +107,14 @@ std::string formatWhat(const std::string& file, int line, int column, const std:
 
 }  // namespace
 
+// The key and the message are kept bounded and printable (valid UTF-8) whatever the input.
 SceneError::SceneError(std::string file, int line, int column, std::string key, std::string message)
-    : Error(formatWhat(file, line, column, key, message)),
+    : Error(formatWhat(file, line, column, shown(key, kKeyBytes), shown(message, kMessageBytes))),
       file_(std::move(file)),
       line_(line),
       column_(column),
-      key_(std::move(key)),
-      message_(std::move(message)) {}
+      key_(shown(key, kKeyBytes)),
+      message_(shown(message, kMessageBytes)) {}
 
 SceneError Scene::errorAt(const std::string& key, const std::string& message) const {
   // The nearest enclosing key that was written: "a.b[2].c" -> "a.b[2]" -> "a.b" -> "a".
@@ -97,6 +168,8 @@ std::size_t editDistance(const std::string& a, const std::string& b) {
 // "; did you mean 'radius'?" for a near miss (at most 2 edits, and fewer than half the word),
 // "" otherwise.
 std::string didYouMean(const std::string& word, const std::vector<std::string>& candidates) {
+  // A long word is no typo of a short name, and its table would cost its length squared.
+  if (word.size() > kEchoBytes) return "";
   std::string best;
   std::size_t best_d = std::numeric_limits<std::size_t>::max();
   for (const auto& c : candidates) {
@@ -121,8 +194,97 @@ using Keys = std::vector<KeySpec>;
 constexpr bool kRequired = true;
 constexpr bool kOptional = false;
 
-// What a number must satisfy besides being a finite number.
-enum class Check { Finite, Positive, NonNegative, Angle };
+// The range a number must lie in besides being finite: lo < x (lo_open) or lo <= x, and
+// x <= hi; 0 < x < min_positive is refused too (a unit mistake). Angles (|x| <= 2 pi) have
+// their own message. The limits are those of arcik/limits.hpp.
+struct Range {
+  double lo, hi;
+  bool lo_open;
+  const char* unit;  // "" or " mm", " s", ... after the limit in messages
+  double min_positive = 0.0;
+  bool angle = false;
+};
+const Range kAnyCoordinate{-std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity(), false,
+                           ""};  // positions: vector3 checks +-1e9 mm
+const Range kSize{0.0, kMaxMillimetres, true, " mm"};                    // obstacle radii, lengths, sizes
+const Range kRadius{0.0, kMaxMillimetres, false, " mm"};                 // robot radii (0: a line)
+const Range kSectionLength{0.0, kMaxMillimetres, true, " mm", kMinSectionLengthMm};
+const Range kToleranceMm{0.0, kMaxMillimetres, false, " mm"};            // goal tolerance, safety margin
+const Range kPenaltyWeight{0.0, kMaxWeight, false, ""};
+const Range kClosenessWeight{0.0, kMaxWeight, true, " mm^2/rad^2"};
+const Range kScale{0.0, kMaxMeshScale, true, ""};
+const Range kTimeMs{0.0, kMaxTimeLimitMs, false, " ms"};
+const Range kTimeS{0.0, kMaxTimeLimitS, true, " s"};
+const Range kMotionTolerance{0.0, kMaxMillimetres, true, " mm", kMinMotionToleranceMm};
+const Range kWaypointSpacing{0.0, kMaxWaypointSpacingRad, true, " rad", kMinWaypointSpacingRad};
+const Range kAngle{-kTwoPi, kTwoPi, false, " rad", 0.0, true};
+
+// A limit as people write it: 1e9, 1e-6, 1000000.
+std::string limitText(double x) {
+  std::string s = num(x);
+  for (const char* from : {"e+0", "e+", "e-0"}) {
+    const std::size_t at = s.find(from);
+    if (at != std::string::npos) {
+      s.replace(at, std::strlen(from), std::strcmp(from, "e-0") == 0 ? "e-" : "e");
+      break;
+    }
+  }
+  return s;
+}
+
+// YAML 1.2 core schema float syntax: [-+]? (.digits | digits[.digits*]) ([eE][-+]?digits)?
+bool isDecimalNumber(const std::string& s) {
+  std::size_t i = 0, n = s.size();
+  const auto digits = [&]() {
+    const std::size_t from = i;
+    while (i < n && std::isdigit(static_cast<unsigned char>(s[i]))) ++i;
+    return i - from;
+  };
+  if (i < n && (s[i] == '+' || s[i] == '-')) ++i;
+  std::size_t mantissa = digits();
+  if (i < n && s[i] == '.') {
+    ++i;
+    mantissa += digits();
+  }
+  if (mantissa == 0) return false;
+  if (i < n && (s[i] == 'e' || s[i] == 'E')) {
+    ++i;
+    if (i < n && (s[i] == '+' || s[i] == '-')) ++i;
+    if (digits() == 0) return false;
+  }
+  return i == n;
+}
+
+bool isInfOrNan(const std::string& s) {
+  static const std::vector<std::string> words = {".inf", ".Inf", ".INF", "+.inf", "+.Inf", "+.INF", "-.inf",
+                                                 "-.Inf", "-.INF", ".nan", ".NaN", ".NAN"};
+  return std::find(words.begin(), words.end(), s) != words.end();
+}
+
+// The decimal exponent of a non-zero decimal literal's leading digit (1e400 -> 400,
+// 0.001e-398 -> -401), to tell overflow from underflow; saturates for absurd exponents.
+long long decimalExponent(const std::string& s) {
+  long long lead = 0;  // integer digits from the first non-zero one, or minus the zeros after the point
+  bool seen_point = false, found = false;
+  std::size_t i = 0;
+  for (; i < s.size() && s[i] != 'e' && s[i] != 'E'; ++i) {
+    if (s[i] == '.') seen_point = true;
+    else if (std::isdigit(static_cast<unsigned char>(s[i]))) {
+      found = found || s[i] != '0';
+      if (found && !seen_point) ++lead;
+      if (!found && seen_point) --lead;
+    }
+  }
+  // strtoll saturates; clamp so that the sum cannot overflow.
+  const long long e = i < s.size() ? std::clamp(std::strtoll(s.c_str() + i + 1, nullptr, 10), -(1LL << 50), 1LL << 50) : 0;
+  return lead - 1 + e;
+}
+
+// An explicit tag as written: "tag:yaml.org,2002:str" -> "!!str".
+std::string tagText(const std::string& tag) {
+  const std::string core = "tag:yaml.org,2002:";
+  return shown(tag.compare(0, core.size(), core) == 0 ? "!!" + tag.substr(core.size()) : tag);
+}
 
 // A node with the key path that leads to it and where to point at it. `node` is undefined when
 // an optional key is absent.
@@ -170,7 +332,7 @@ class Parser {
   static std::string describe(const Node& n) {
     switch (n.Type()) {
       case YAML::NodeType::Null: return "nothing (null)";
-      case YAML::NodeType::Scalar: return (n.Tag() == "!" ? "the string \"" : "'") + n.Scalar() +
+      case YAML::NodeType::Scalar: return (n.Tag() == "!" ? "the string \"" : "'") + shown(n.Scalar()) +
                                           (n.Tag() == "!" ? "\"" : "'");
       case YAML::NodeType::Sequence: return "a list";
       case YAML::NodeType::Map: return "a map";
@@ -178,78 +340,115 @@ class Parser {
     }
   }
 
-  // A plain (unquoted) scalar: numbers and booleans must not be quoted, so "5" is a mistake.
+  // A plain, untagged scalar: numbers and booleans are written as they are, so "5" (quoted)
+  // and !!str 5 (tagged) are mistakes; so is !!float 5, since a tag also applies to "5".
   const std::string& plainScalar(const Value& v, const char* expected) const {
     if (!v.node.IsScalar() || v.node.Tag() == "!")
       fail(v, std::string("expected ") + expected + ", got " + describe(v.node));
+    if (v.node.Tag() != "?")
+      fail(v, std::string("expected ") + expected + ", got '" + shown(v.node.Scalar()) + "' with the tag " +
+                  tagText(v.node.Tag()) + " (write numbers and booleans without tags)");
     return v.node.Scalar();
   }
 
-  double number(const Value& v, Check check) {
+  // A number as written: decimal (YAML 1.2 core), finite, representable (1e400 and 1e-400 are
+  // refused, not read as inf and 0), then within `r`.
+  double number(const Value& v, const Range& r) {
     touch(v);
     const std::string& s = plainScalar(v, "a number");
+    if (isInfOrNan(s)) fail(v, "must be a finite number (got " + s + ")");
+    if (!isDecimalNumber(s)) fail(v, "expected a number, got '" + shown(s) + "'");
     double x = 0.0;
-    try {
-      x = v.node.as<double>();
-    } catch (const YAML::Exception&) {
-      fail(v, "expected a number, got '" + s + "'");
+    const auto res = std::from_chars(s.data() + (s[0] == '+' ? 1 : 0), s.data() + s.size(), x);
+    const bool out_of_range = res.ec == std::errc::result_out_of_range;
+    if (res.ec != std::errc() && !out_of_range) fail(v, "expected a number, got '" + shown(s) + "'");
+    if (out_of_range && decimalExponent(s) > 0)
+      fail(v, shown(s) + " is too large for a number (the largest is about 1.8e308)");
+    if (out_of_range || (x != 0.0 && std::abs(x) < std::numeric_limits<double>::min()))
+      fail(v, shown(s) + " underflows to 0 (non-zero numbers must be at least 2.2e-308 in magnitude; write 0 for zero)");
+    if (r.angle) {
+      // No sensible scene angle exceeds a full turn; 90 or 120 is someone writing degrees.
+      if (std::abs(x) > kTwoPi + 1e-9)
+        fail(v, num(x) + " looks like degrees; scene angles are radians (|angle| <= 2 pi)");
+      return x;
     }
-    if (!std::isfinite(x)) fail(v, "must be a finite number (got " + s + ")");
-    switch (check) {
-      case Check::Finite: break;
-      case Check::Positive:
-        if (!(x > 0.0)) fail(v, "must be > 0 (got " + num(x) + ")");
-        break;
-      case Check::NonNegative:
-        if (!(x >= 0.0)) fail(v, "must be >= 0 (got " + num(x) + ")");
-        break;
-      case Check::Angle:
-        // No sensible scene angle exceeds a full turn; 90 or 120 is someone writing degrees.
-        if (std::abs(x) > kTwoPi + 1e-9)
-          fail(v, num(x) + " looks like degrees; scene angles are radians (|angle| <= 2 pi)");
-        break;
-    }
+    if (r.lo_open ? !(x > r.lo) : !(x >= r.lo))
+      fail(v, std::string("must be ") + (r.lo_open ? "> " : ">= ") + limitText(r.lo) + " (got " + num(x) + ")");
+    if (x > 0.0 && x < r.min_positive)
+      fail(v, "must be >= " + limitText(r.min_positive) + r.unit + " (got " + num(x) + ")");
+    if (x > r.hi) fail(v, "must be <= " + limitText(r.hi) + r.unit + " (got " + num(x) + ")");
     return x;
+  }
+
+  // A decimal integer as written: digits with an optional sign ("-0" is 0); no fraction or
+  // exponent (1e3, 20.0), no 0x / 0o prefixes, no leading zeros (010 is 8 in YAML 1.1, 10 in
+  // 1.2). Values beyond 64 bits are out of range, not wrapped.
+  void integerLiteral(const Value& v, bool& negative, std::uint64_t& magnitude, bool& overflow) const {
+    const std::string& s = plainScalar(v, "an integer");
+    std::size_t i = (!s.empty() && (s[0] == '+' || s[0] == '-')) ? 1 : 0;
+    negative = i == 1 && s[0] == '-';
+    const bool digits = i < s.size() && std::all_of(s.begin() + static_cast<long>(i), s.end(),
+                                                    [](unsigned char c) { return std::isdigit(c); });
+    if (!digits) {
+      std::string why;
+      if (isDecimalNumber(s)) why = " (integers are written with digits only: no fraction or exponent)";
+      else if (s.size() > i + 1 && s[i] == '0' && std::isalpha(static_cast<unsigned char>(s[i + 1])))
+        why = " (integers are written in decimal)";
+      fail(v, "expected an integer, got '" + shown(s) + "'" + why);
+    }
+    if (s.size() > i + 1 && s[i] == '0')
+      fail(v, "expected an integer, got '" + shown(s) + "' (leading zeros are ambiguous: octal in YAML 1.1)");
+    magnitude = 0;
+    overflow = false;
+    for (std::size_t k = i; k < s.size() && !overflow; ++k) {
+      const unsigned d = static_cast<unsigned>(s[k] - '0');
+      overflow = magnitude > (std::numeric_limits<std::uint64_t>::max() - d) / 10;
+      magnitude = magnitude * 10 + d;
+    }
   }
 
   long long integer(const Value& v, long long lo, long long hi) {
     touch(v);
-    const std::string& s = plainScalar(v, "an integer");
-    std::size_t i = (!s.empty() && (s[0] == '+' || s[0] == '-')) ? 1 : 0;
-    const bool digits = i < s.size() && std::all_of(s.begin() + static_cast<long>(i), s.end(),
-                                                    [](unsigned char c) { return std::isdigit(c); });
-    if (!digits) fail(v, "expected an integer, got '" + s + "'");
-    errno = 0;
-    const long long x = std::strtoll(s.c_str(), nullptr, 10);
-    if (errno == ERANGE || x < lo || x > hi)
-      fail(v, "must be an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) + "] (got " + s + ")");
+    bool negative = false, overflow = false;
+    std::uint64_t m = 0;
+    integerLiteral(v, negative, m, overflow);
+    const std::uint64_t max_magnitude = negative ? std::uint64_t(1) << 63 : std::uint64_t((1ULL << 63) - 1);
+    long long x = 0;
+    if (!overflow && m <= max_magnitude)
+      x = negative ? (m == max_magnitude ? std::numeric_limits<long long>::min() : -static_cast<long long>(m))
+                   : static_cast<long long>(m);
+    if (overflow || m > max_magnitude || x < lo || x > hi)
+      fail(v, "must be an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) + "] (got " +
+                  shown(v.node.Scalar()) + ")");
     return x;
   }
 
   std::uint64_t unsignedInteger(const Value& v) {
     touch(v);
-    const std::string& s = plainScalar(v, "an integer");
-    const bool digits = !s.empty() && std::all_of(s.begin(), s.end(), [](unsigned char c) { return std::isdigit(c); });
-    errno = 0;
-    const unsigned long long x = digits ? std::strtoull(s.c_str(), nullptr, 10) : 0;
-    if (!digits || errno == ERANGE)
-      fail(v, "expected an integer in [0, 18446744073709551615], got '" + s + "'");
-    return static_cast<std::uint64_t>(x);
+    bool negative = false, overflow = false;
+    std::uint64_t m = 0;
+    integerLiteral(v, negative, m, overflow);
+    if (overflow || (negative && m != 0))
+      fail(v, "must be an integer in [0, 18446744073709551615] (got " + shown(v.node.Scalar()) + ")");
+    return m;
   }
 
+  // YAML 1.2 core booleans only: yes/no/on/off/y/n (YAML 1.1) are refused, not guessed.
   bool boolean(const Value& v) {
     touch(v);
     const std::string& s = plainScalar(v, "true or false");
-    try {
-      return v.node.as<bool>();
-    } catch (const YAML::Exception&) {
-      fail(v, "expected true or false, got '" + s + "'");
-    }
+    if (s == "true" || s == "True" || s == "TRUE") return true;
+    if (s == "false" || s == "False" || s == "FALSE") return false;
+    fail(v, "expected true or false, got '" + shown(s) + "'");
   }
 
+  // A name: any scalar (plain, quoted or !!str), not empty; other tags are refused.
   std::string text(const Value& v) {
     touch(v);
     if (!v.node.IsScalar()) fail(v, "expected a name, got " + describe(v.node));
+    const std::string& tag = v.node.Tag();
+    if (tag != "?" && tag != "!" && tag != "tag:yaml.org,2002:str")
+      fail(v, "expected a name, got '" + shown(v.node.Scalar()) + "' with the tag " + tagText(tag));
     if (v.node.Scalar().empty()) fail(v, "must not be empty");
     return v.node.Scalar();
   }
@@ -267,7 +466,8 @@ class Parser {
     return items;
   }
 
-  Eigen::Vector3d vector3(const Value& v, Check check, const char* shape = "[x, y, z]") {
+  // Positions (kAnyCoordinate), sizes (kSize) and angles (kAngle).
+  Eigen::Vector3d vector3(const Value& v, const Range& r, const char* shape = "[x, y, z]") {
     if (!v.node.IsSequence() || v.node.size() != 3) {
       touch(v);
       fail(v, std::string("expected a list of 3 numbers ") + shape + ", got " +
@@ -276,10 +476,12 @@ class Parser {
     const std::vector<Value> items = list(v);
     Eigen::Vector3d out;
     for (int i = 0; i < 3; ++i) {
-      out[i] = number(items[static_cast<std::size_t>(i)], check);
-      // Positions and sizes beyond 1000 km are unit mistakes, and their squares would overflow.
-      if (std::abs(out[i]) > 1e9)
-        fail(items[static_cast<std::size_t>(i)], "must be within +-1e9 mm (got " + num(out[i]) + "); scene lengths are millimetres");
+      const Value& item = items[static_cast<std::size_t>(i)];
+      // Positions beyond 1000 km are unit mistakes, and their squares would overflow.
+      const double x = number(item, r);
+      if (std::abs(x) > kMaxMillimetres)
+        fail(item, "must be within +-1e9 mm (got " + num(x) + "); scene lengths are millimetres");
+      out[i] = x;
     }
     return out;
   }
@@ -289,7 +491,7 @@ class Parser {
     const std::string s = lower(text(v));
     if (std::find(known.begin(), known.end(), s) == known.end()) {
       const std::string hint = didYouMean(s, known);
-      fail(v, std::string("unknown ") + what + " '" + v.node.Scalar() + "'" +
+      fail(v, std::string("unknown ") + what + " '" + shown(v.node.Scalar()) + "'" +
                   (hint.empty() ? "; known: " + joined(known) : hint + " (known: " + joined(known) + ")"));
     }
     return s;
@@ -406,7 +608,7 @@ class SceneReader {
 
   Robot robot(const Value& v) {
     const MapReader m(p_, v, kRobotKeys);
-    const double radius = m.has("radius") ? p_.number(m["radius"], Check::NonNegative) : 0.0;
+    const double radius = m.has("radius") ? p_.number(m["radius"], kRadius) : 0.0;
     std::vector<Section> sections;
     std::string name = "robot";
     const bool preset = m.has("preset");
@@ -479,7 +681,7 @@ class SceneReader {
         o.name = p_.text(m["name"]);
         const auto seen = names.find(o.name);
         if (seen != names.end())
-          p_.fail(m["name"], "duplicate obstacle name '" + o.name + "' (also " + seen->second + ")");
+          p_.fail(m["name"], "duplicate obstacle name '" + shown(o.name) + "' (also " + seen->second + ")");
         names.emplace(o.name, item.key);
       }
       out.push_back(std::move(o));
@@ -498,7 +700,7 @@ class SceneReader {
     Eigen::VectorXd q(robot.numVariables());
     for (int i = 0; i < q.size(); ++i) {
       const Value& e = items[static_cast<std::size_t>(i)];
-      q[i] = p_.number(e, Check::Angle);
+      q[i] = p_.number(e, kAngle);
       const double lo = robot.lowerBounds()[i], hi = robot.upperBounds()[i];
       if (q[i] < lo || q[i] > hi)
         p_.fail(e, num(q[i]) + " is outside the bounds [" + num(lo) + ", " + num(hi) + "] of " +
@@ -510,8 +712,8 @@ class SceneReader {
   Goal goal(const Value& v) {
     const MapReader m(p_, v, kGoalKeys);
     Goal g;
-    g.position = p_.vector3(m["position"], Check::Finite);
-    if (m.has("tolerance")) g.tolerance = p_.number(m["tolerance"], Check::NonNegative);
+    g.position = p_.vector3(m["position"], kAnyCoordinate);
+    if (m.has("tolerance")) g.tolerance = p_.number(m["tolerance"], kToleranceMm);
     return g;
   }
 
@@ -527,7 +729,7 @@ class SceneReader {
     if (m.has("seed")) o.seed = p_.unsignedInteger(m["seed"]);
     if (m.has("max_evaluations"))
       o.max_evaluations = p_.integer(m["max_evaluations"], 0, std::numeric_limits<long long>::max());
-    if (m.has("time_limit_ms")) o.time_limit_ms = p_.number(m["time_limit_ms"], Check::NonNegative);
+    if (m.has("time_limit_ms")) o.time_limit_ms = p_.number(m["time_limit_ms"], kTimeMs);
     if (m.has("stop_at_tolerance")) o.stop_at_tolerance = p_.boolean(m["stop_at_tolerance"]);
     return s;
   }
@@ -538,19 +740,19 @@ class SceneReader {
     s.enabled = true;
     PlannerOptions& o = s.options;
     if (m.has("planner")) o.planner = p_.choice(m["planner"], plannerNames(), "planner");
-    if (m.has("time_limit")) o.time_limit_s = p_.number(m["time_limit"], Check::Positive);
+    if (m.has("time_limit")) o.time_limit_s = p_.number(m["time_limit"], kTimeS);
     if (m.has("seed")) s.seed = p_.unsignedInteger(m["seed"]);
     if (m.has("simplify")) o.simplify = p_.boolean(m["simplify"]);
-    if (m.has("motion_tolerance")) o.motion_tolerance_mm = p_.number(m["motion_tolerance"], Check::Positive);
-    if (m.has("waypoint_spacing")) o.waypoint_spacing_rad = p_.number(m["waypoint_spacing"], Check::Positive);
+    if (m.has("motion_tolerance")) o.motion_tolerance_mm = p_.number(m["motion_tolerance"], kMotionTolerance);
+    if (m.has("waypoint_spacing")) o.waypoint_spacing_rad = p_.number(m["waypoint_spacing"], kWaypointSpacing);
     if (m.has("goal_samples")) o.goal.max_samples = static_cast<int>(p_.integer(m["goal_samples"], 1, 100000));
     if (m.has("goal_attempts")) o.goal.max_attempts = static_cast<int>(p_.integer(m["goal_attempts"], 1, 10000000));
     if (m.has("lazy_goal")) o.lazy_goal = p_.boolean(m["lazy_goal"]);
     if (m.has("stop_at_first_solution")) o.stop_at_first_solution = p_.boolean(m["stop_at_first_solution"]);
     if (m.has("waypoints"))
-      for (const Value& w : p_.list(m["waypoints"])) s.waypoints.push_back(p_.vector3(w, Check::Finite));
+      for (const Value& w : p_.list(m["waypoints"])) s.waypoints.push_back(p_.vector3(w, kAnyCoordinate));
     if (m.has("closest_to_previous")) s.chain.closest_to_previous = p_.boolean(m["closest_to_previous"]);
-    if (m.has("closeness_weight")) s.chain.closeness_weight = p_.number(m["closeness_weight"], Check::Positive);
+    if (m.has("closeness_weight")) s.chain.closeness_weight = p_.number(m["closeness_weight"], kClosenessWeight);
     if (m.has("candidates")) s.chain.candidates = static_cast<int>(p_.integer(m["candidates"], 1, 10000));
     o.goal.seed = s.seed;
     return s;
@@ -559,8 +761,8 @@ class SceneReader {
   CollisionOptions collision(const Value& v) {
     const MapReader m(p_, v, kCollisionKeys);
     CollisionOptions c;
-    if (m.has("safety_margin")) c.safety_margin = p_.number(m["safety_margin"], Check::NonNegative);
-    if (m.has("penalty_weight")) c.penalty_weight = p_.number(m["penalty_weight"], Check::NonNegative);
+    if (m.has("safety_margin")) c.safety_margin = p_.number(m["safety_margin"], kToleranceMm);
+    if (m.has("penalty_weight")) c.penalty_weight = p_.number(m["penalty_weight"], kPenaltyWeight);
     if (m.has("capsules_per_section"))
       c.capsules_per_section = static_cast<int>(p_.integer(m["capsules_per_section"], 1, 1000));
     if (m.has("self_collision")) c.self_collision = p_.boolean(m["self_collision"]);
@@ -573,14 +775,14 @@ class SceneReader {
   void section(const Value& v, Section& s, bool need_length) {
     const MapReader m(p_, v, kSectionKeys);
     if (need_length && !m.has("length")) p_.fail(m["length"], "required key is missing (mm)");
-    if (m.has("length")) s.length = p_.number(m["length"], Check::Positive);
-    if (m.has("phi")) s.phi = p_.number(m["phi"], Check::Angle);
-    if (m.has("theta_min")) s.theta_min = p_.number(m["theta_min"], Check::Angle);
-    if (m.has("theta_max")) s.theta_max = p_.number(m["theta_max"], Check::Angle);
+    if (m.has("length")) s.length = p_.number(m["length"], kSectionLength);
+    if (m.has("phi")) s.phi = p_.number(m["phi"], kAngle);
+    if (m.has("theta_min")) s.theta_min = p_.number(m["theta_min"], kAngle);
+    if (m.has("theta_max")) s.theta_max = p_.number(m["theta_max"], kAngle);
     if (m.has("phi_free")) s.phi_free = p_.boolean(m["phi_free"]);
-    if (m.has("phi_min")) s.phi_min = p_.number(m["phi_min"], Check::Angle);
-    if (m.has("phi_max")) s.phi_max = p_.number(m["phi_max"], Check::Angle);
-    if (m.has("radius")) s.radius = p_.number(m["radius"], Check::NonNegative);
+    if (m.has("phi_min")) s.phi_min = p_.number(m["phi_min"], kAngle);
+    if (m.has("phi_max")) s.phi_max = p_.number(m["phi_max"], kAngle);
+    if (m.has("radius")) s.radius = p_.number(m["radius"], kRadius);
     if (!(s.theta_min < s.theta_max))
       p_.fail(m[m.has("theta_max") ? "theta_max" : "theta_min"],
               "theta_min (" + num(s.theta_min) + ") must be < theta_max (" + num(s.theta_max) + ")");
@@ -599,29 +801,29 @@ class SceneReader {
   Obstacle obstacle(const MapReader& m, ShapeType type, std::size_t index, std::vector<SceneMeshFile>& meshes) {
     Obstacle o;
     o.type = type;
-    const Eigen::Vector3d rpy = m.has("rpy") ? p_.vector3(m["rpy"], Check::Angle, "[roll, pitch, yaw]")
+    const Eigen::Vector3d rpy = m.has("rpy") ? p_.vector3(m["rpy"], kAngle, "[roll, pitch, yaw]")
                                              : Eigen::Vector3d::Zero();
     o.pose.linear() = rpyRotation(rpy);
     switch (type) {
       case ShapeType::Sphere:
-        o.pose.translation() = p_.vector3(m["center"], Check::Finite);
-        o.radius = p_.number(m["radius"], Check::Positive);
+        o.pose.translation() = p_.vector3(m["center"], kAnyCoordinate);
+        o.radius = p_.number(m["radius"], kSize);
         break;
       case ShapeType::Box:
-        o.pose.translation() = p_.vector3(m["center"], Check::Finite);
-        o.size = p_.vector3(m["size"], Check::Positive, "[x, y, z] (full edge lengths)");
+        o.pose.translation() = p_.vector3(m["center"], kAnyCoordinate);
+        o.size = p_.vector3(m["size"], kSize, "[x, y, z] (full edge lengths)");
         break;
       case ShapeType::Cylinder:
       case ShapeType::Capsule:
-        o.pose.translation() = p_.vector3(m["center"], Check::Finite);
-        o.radius = p_.number(m["radius"], Check::Positive);
-        o.length = p_.number(m["length"], Check::Positive);
+        o.pose.translation() = p_.vector3(m["center"], kAnyCoordinate);
+        o.radius = p_.number(m["radius"], kSize);
+        o.length = p_.number(m["length"], kSize);
         break;
       case ShapeType::Mesh: {
-        if (m.has("position")) o.pose.translation() = p_.vector3(m["position"], Check::Finite);
+        if (m.has("position")) o.pose.translation() = p_.vector3(m["position"], kAnyCoordinate);
         SceneMeshFile mesh;
         mesh.obstacle = index;
-        mesh.scale = m.has("scale") ? p_.number(m["scale"], Check::Positive) : 1.0;
+        mesh.scale = m.has("scale") ? p_.number(m["scale"], kScale) : 1.0;
         mesh.path = meshPath(m["file"]);
         meshes.push_back(mesh);
         break;
@@ -636,9 +838,9 @@ class SceneReader {
     if (path.is_relative() && !base_dir_.empty()) path = fs::path(base_dir_) / path;
     std::error_code ec;
     const bool exists = fs::exists(path, ec);
-    if (!exists) p_.fail(v, "mesh file '" + file + "' not found (looked for " + path.string() + ")");
-    if (!fs::is_regular_file(path, ec)) p_.fail(v, "mesh file '" + file + "' is not a regular file");
-    if (!std::ifstream(path).good()) p_.fail(v, "mesh file '" + file + "' cannot be read");
+    if (!exists) p_.fail(v, "mesh file '" + shown(file, 100) + "' not found (looked for " + shown(path.string(), 160) + ")");
+    if (!fs::is_regular_file(path, ec)) p_.fail(v, "mesh file '" + shown(file, 100) + "' is not a regular file");
+    if (!std::ifstream(path).good()) p_.fail(v, "mesh file '" + shown(file, 100) + "' cannot be read");
     return path.lexically_normal().string();
   }
 
@@ -647,29 +849,95 @@ class SceneReader {
 };
 
 // Records where a document's root node is (as YAML::Node::Mark would), else where the
-// document starts; ignores the content.
+// document starts. With a parser, it also refuses invalid UTF-8 in every scalar (keys
+// included) and tag, at the scalar, with its key path: names reach the JSON output, which
+// must be valid UTF-8. Events, not nodes: an alias is seen once however often it is used.
 class DocumentStart : public YAML::EventHandler {
  public:
+  explicit DocumentStart(const Parser* parser = nullptr) : parser_(parser) {}
   YAML::Mark start = YAML::Mark::null_mark();
   void OnDocumentStart(const YAML::Mark& mark) override { start = mark; }
   void OnDocumentEnd() override {}
-  void OnNull(const YAML::Mark& m, YAML::anchor_t) override { root(m); }
-  void OnAlias(const YAML::Mark& m, YAML::anchor_t) override { root(m); }
-  void OnScalar(const YAML::Mark& m, const std::string&, YAML::anchor_t, const std::string&) override { root(m); }
-  void OnSequenceStart(const YAML::Mark& m, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {
-    root(m);
+  void OnNull(const YAML::Mark& m, YAML::anchor_t) override { node(m, nullptr); }
+  void OnAlias(const YAML::Mark& m, YAML::anchor_t) override { node(m, nullptr); }
+  void OnScalar(const YAML::Mark& m, const std::string& tag, YAML::anchor_t, const std::string& value) override {
+    check(m, tag, "its tag");
+    check(m, value, "");
+    node(m, &value);
   }
-  void OnSequenceEnd() override {}
-  void OnMapStart(const YAML::Mark& m, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {
-    root(m);
+  void OnSequenceStart(const YAML::Mark& m, const std::string& tag, YAML::anchor_t, YAML::EmitterStyle::value) override {
+    check(m, tag, "its tag");
+    open(m, false);
   }
-  void OnMapEnd() override {}
+  void OnSequenceEnd() override { close(); }
+  void OnMapStart(const YAML::Mark& m, const std::string& tag, YAML::anchor_t, YAML::EmitterStyle::value) override {
+    check(m, tag, "its tag");
+    open(m, true);
+  }
+  void OnMapEnd() override { close(); }
 
  private:
+  struct Frame {
+    bool map;
+    std::string path;
+    std::size_t index = 0;    // list entries seen
+    bool at_key = true;       // a map's next node is a key
+    std::string key;          // the map's current key
+  };
+  const Parser* parser_;
   bool rooted_ = false;
+  std::vector<Frame> stack_;
+
   void root(const YAML::Mark& m) {
     if (!rooted_ && !m.is_null()) start = m;
     rooted_ = true;
+  }
+  // The key path of the node that comes next, as MapReader and Parser::list name it.
+  std::string path() const {
+    if (stack_.empty()) return "";
+    const Frame& f = stack_.back();
+    if (!f.map) return f.path + "[" + std::to_string(f.index) + "]";
+    if (f.at_key) return f.path;
+    return (f.path.empty() ? "" : f.path + ".") + f.key;
+  }
+  void check(const YAML::Mark& m, const std::string& text, const char* what) const {
+    if (!parser_) return;
+    const std::size_t bad = detail::invalidUtf8At(text);
+    if (bad == std::string::npos) return;
+    const bool is_key = !stack_.empty() && stack_.back().map && stack_.back().at_key;
+    const std::string key = is_key ? (stack_.back().path.empty() ? "" : stack_.back().path + ".") + text : path();
+    char byte[8];
+    std::snprintf(byte, sizeof byte, "0x%02X", static_cast<unsigned>(static_cast<unsigned char>(text[bad])));
+    parser_->failAt(m, key,
+                    std::string(is_key ? "this key" : *what ? what : "the value") + " is not valid UTF-8 (byte " +
+                        byte + " at offset " + std::to_string(bad) + " of '" + shown(text) +
+                        "'); scene files are UTF-8 (Latin-1 names must be converted)");
+  }
+  // A complete node: a map's key becomes its current key, a value moves to the next key.
+  void node(const YAML::Mark& m, const std::string* scalar) {
+    root(m);
+    if (stack_.empty()) return;
+    Frame& f = stack_.back();
+    if (!f.map) {
+      ++f.index;
+    } else if (f.at_key) {
+      f.key = scalar ? *scalar : "?";
+      f.at_key = false;
+    } else {
+      f.at_key = true;
+    }
+  }
+  void open(const YAML::Mark& m, bool map) {
+    root(m);
+    Frame f;
+    f.map = map;
+    f.path = path();
+    stack_.push_back(std::move(f));
+  }
+  void close() {
+    if (stack_.empty()) return;
+    stack_.pop_back();
+    if (!stack_.empty()) node(YAML::Mark::null_mark(), nullptr);
   }
 };
 
@@ -678,17 +946,39 @@ class DocumentStart : public YAML::EventHandler {
 // returns empty documents at that same place forever, allocating until memory runs out
 // (found by fuzz/fuzz_scene with the input ","; regression fuzz/regressions/scene/). Two
 // documents starting at the same position tell the caller the parser is stuck. Throws
-// YAML::Exception on syntax errors in either document.
-std::vector<YAML::Mark> documentStarts(const std::string& text) {
+// YAML::Exception on syntax errors in either document, SceneError for invalid UTF-8 in the
+// first.
+std::vector<YAML::Mark> documentStarts(const std::string& text, const Parser& p) {
   std::istringstream in(text);
   YAML::Parser parser(in);
   std::vector<YAML::Mark> starts;
   for (int i = 0; i < 2; ++i) {
-    DocumentStart h;
+    DocumentStart h(i == 0 ? &p : nullptr);
     if (!parser.HandleNextDocument(h)) break;
     starts.push_back(h.start);
   }
   return starts;
+}
+
+// No word of a scene (a run of bytes between whitespace, quotes and flow indicators) is longer
+// than kMaxWordBytes: the longest real ones are mesh paths (PATH_MAX 4096). yaml-cpp scans a
+// scalar at about 3 s per 10 MB, so a multi-MB word is refused here, before any parsing.
+void refuseLongWords(const std::string& text, const std::string& file) {
+  std::size_t start = 0, line = 1, line_start = 0;
+  for (std::size_t i = 0; i <= text.size(); ++i) {
+    const char c = i < text.size() ? text[i] : '\n';
+    if (!std::strchr(" \t\r\n,[]{}\"'", c) || c == '\0') continue;
+    if (i - start > kMaxWordBytes) {
+      // Lines and columns as yaml-cpp counts them (1-based; columns in bytes).
+      for (std::size_t k = line_start; k < start; ++k)
+        if (text[k] == '\n') ++line, line_start = k + 1;
+      throw SceneError(file, static_cast<int>(line), static_cast<int>(start - line_start + 1), "",
+                       "a word of " + std::to_string(i - start) + " bytes ('" + shown(text.substr(start, kEchoBytes)) +
+                           "...'): no value in a scene file is longer than " + std::to_string(kMaxWordBytes) +
+                           " bytes");
+    }
+    start = i + 1;
+  }
 }
 
 }  // namespace
@@ -726,10 +1016,11 @@ void validateSceneObstacle(const Scene& scene, std::size_t i) {
 Scene parseScene(const std::string& yaml_text, const std::string& display_name) {
   std::map<std::string, SourceLocation> locations;
   Parser p(display_name, locations);
+  refuseLongWords(yaml_text, display_name);
   std::vector<YAML::Mark> starts;
   Node doc;
   try {
-    starts = documentStarts(yaml_text);
+    starts = documentStarts(yaml_text, p);
     if (starts.size() == 2 && starts[1].pos <= starts[0].pos) {
       // See documentStarts: the parser is stuck, so the text cannot be a YAML document.
       const bool comma = starts[1].pos >= 0 && static_cast<std::size_t>(starts[1].pos) < yaml_text.size() &&

@@ -25,7 +25,8 @@ namespace arcik {
 // "file:line:column: key: message"; line and column are 1-based; ":line:column" is left out
 // when the error has no position (an unreadable file) and "key: " when it concerns the whole
 // file. Key paths name map keys with dots and list entries with 0-based indices:
-// "obstacles[1].center[2]".
+// "obstacles[1].center[2]". key() and message() are bounded in length and valid UTF-8 (long or
+// invalid input is cut and escaped); file() is kept as given.
 // Thread safety: a value type; distinct objects may be used concurrently, one object not.
 class SceneError : public Error {
  public:
@@ -132,6 +133,11 @@ void validateSceneObstacle(const Scene& scene, std::size_t i);
 std::string fieldName(const std::string& field);
 // A ParameterError's message without its "field: " prefix.
 std::string withoutField(const ParameterError& e);
+// The offset of the first byte of `s` that is not part of a valid UTF-8 sequence, npos if none.
+std::size_t invalidUtf8At(const std::string& s);
+// Input as it may be echoed in a message: valid UTF-8 kept, other bytes and control characters
+// as \xNN, cut after about max_bytes with "... (N bytes)".
+std::string shown(const std::string& s, std::size_t max_bytes = 64);
 }  // namespace detail
 
 }  // namespace arcik

@@ -1,0 +1,2 @@
+robot: {preset: dcm_s_cdcr}
+goal: {position: [40, 100, 180], tolerance: 1e10}
