@@ -116,6 +116,7 @@ TEST_CASE("E26 an ASCII STL with several solids keeps every solid", "[collision]
                           "endsolid other_name\n";
   CHECK(parseStl(two, "two").triangles.size() == 3);
   CHECK(parseStl("solid\n" + facet(0) + "endsolid\nsolid\n" + facet(1) + "endsolid", "bare").triangles.size() == 2);
+  CHECK(parseStl("\r\n  solid crlf\r\n" + facet(0) + "endsolid crlf\r\n", "crlf").triangles.size() == 1);
   // Garbage between the blocks, a solid inside a solid, a missing final endsolid: errors.
   CHECK_THAT(errorOf("solid a\n" + facet(0) + "endsolid a\ngarbage\nsolid b\n" + facet(1) + "endsolid b\n"),
              Catch::Contains("line 10: unexpected 'garbage' after the 'endsolid' of solid 1"));

@@ -113,9 +113,9 @@ TEST_CASE("tolerance 0 and a huge tolerance", "[edge][solver]") {
     o.tolerance_mm = 0.0;
     solveAllHonestly(problem, o);
   }
-  SECTION("1e300: everything converges, nothing overflows") {
+  SECTION("1e9 (the largest allowed): everything converges, nothing overflows") {
     SolveOptions o;
-    o.tolerance_mm = 1e300;
+    o.tolerance_mm = 1e9;
     o.stop_at_tolerance = true;
     for (const auto& name : solverNames()) {
       DYNAMIC_SECTION(name) {
@@ -125,8 +125,8 @@ TEST_CASE("tolerance 0 and a huge tolerance", "[edge][solver]") {
       }
     }
   }
-  SECTION("infinite and NaN tolerances are refused") {
-    for (const double t : {kInfinity, std::nan(""), -1e-12}) {
+  SECTION("infinite, NaN, negative and too large tolerances are refused") {
+    for (const double t : {kInfinity, std::nan(""), -1e-12, 1.000001e9, 1e300}) {
       SolveOptions o;
       o.tolerance_mm = t;
       CHECK_THROWS_AS(makeSolver("pso")->solve(problem, o), ParameterError);

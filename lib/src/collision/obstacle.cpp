@@ -312,7 +312,8 @@ TriangleMesh parseStl(const std::string& data, const std::string& path, double s
     const auto c = static_cast<unsigned char>(ch);
     return c < 0x20 && c != '\t' && c != '\n' && c != '\r' && c != '\f' && c != '\v';
   });
-  const bool starts_solid = data.compare(0, 5, "solid") == 0 && text;
+  const std::size_t first = data.find_first_not_of(" \t\r\n");  // blank lines before "solid" are text too
+  const bool starts_solid = first != std::string::npos && data.compare(first, 5, "solid") == 0 && text;
   if (binary || !starts_solid) {
     if (data.size() < 84) stlError(path, "too short for a binary STL (" + std::to_string(data.size()) + " bytes) and not ASCII");
     readBinaryStl(path, data, mb);
