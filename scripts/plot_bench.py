@@ -9,16 +9,21 @@ Reads the JSON that `arcik_bench --json FILE` writes and draws one PNG with thre
 
 Usage: plot_bench.py RESULTS.json OUT.png [--quiet]
 Needs only Debian's python3-matplotlib; run it with /usr/bin/python3.
-Exit codes: 0 figure written, 1 unreadable or incomplete data, 2 usage, 3 matplotlib missing.
+Exit codes: 0 figure written, 1 unreadable or incomplete data, 2 usage, 3 matplotlib missing,
+130 SIGINT, 143 SIGTERM (figure_output.py: the temporary is removed, one line on stderr, the
+file that was at OUT.png kept; a calling program treats 130/143 as interrupted).
+The PNG is written to a temporary file beside it and renamed, so no half-written figure is left.
 """
 
 import argparse
 import json
 import os
 import sys
-import tempfile
+
+import figure_output  # first: Ctrl-C during the slow imports below is handled too
 
 PROG = "plot_bench"
+figure_output.install(PROG)
 
 
 def fail(message, code=1):
@@ -114,18 +119,11 @@ def panel_pagmo(ax, pagmo):
 
 
 def save(fig, path, quiet):
-    directory = os.path.dirname(os.path.abspath(path))
-    os.makedirs(directory, exist_ok=True)
     # Written completely or not at all: a temporary file in the same directory, then renamed.
-    fd, tmp = tempfile.mkstemp(prefix="." + os.path.basename(path) + ".", suffix=".tmp", dir=directory)
     try:
-        with os.fdopen(fd, "wb") as f:
-            fig.savefig(f, format="png", dpi=130)
-        os.replace(tmp, path)
-    except BaseException:
-        if os.path.exists(tmp):
-            os.unlink(tmp)
-        raise
+        figure_output.save_png(fig, path, dpi=130)
+    except OSError as e:
+        fail(f"cannot write {path}: {e}")
     if not quiet:
         print(f"{PROG}: wrote {path}")
 

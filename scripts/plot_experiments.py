@@ -13,7 +13,11 @@ whiskers to the most extreme values within 1.5 IQR of the box, the rest drawn as
 matplotlib's own boxplot would use numpy's percentile definition and disagree with Table 2.
 
 Needs only Debian's python3-matplotlib and python3-numpy; run it with /usr/bin/python3.
-Exit codes: 0 figures written, 1 unreadable or empty data, 2 usage, 3 matplotlib/numpy missing.
+Exit codes: 0 figures written, 1 unreadable or empty data, 2 usage, 3 matplotlib/numpy missing,
+130 SIGINT, 143 SIGTERM (figure_output.py: the temporary is removed, one line on stderr, the
+figure being drawn not written and the file that was there kept; the figures finished before
+stay; the calling program treats 130/143 as interrupted).
+Each PNG is written to a temporary file beside it and renamed, so no half-written figure is left.
 """
 
 import argparse
@@ -21,9 +25,11 @@ import csv
 import math
 import os
 import sys
-import tempfile
+
+import figure_output  # first: Ctrl-C during the slow imports below is handled too
 
 PROG = "plot_experiments"
+figure_output.install(PROG)
 
 
 def fail(message, code=1):
@@ -96,20 +102,9 @@ def box_stats(values, label):
 
 
 def save(fig, path, quiet):
-    # Atomic like the C++ outputs: render to a temporary file beside the target, then rename.
-    directory = os.path.dirname(os.path.abspath(path))
-    fd, tmp = tempfile.mkstemp(prefix="." + os.path.basename(path) + ".", suffix=".tmp", dir=directory)
+    # Atomic like the C++ outputs: rendered to a temporary file beside the target, then renamed.
     try:
-        with os.fdopen(fd, "wb") as f:
-            fig.savefig(f, format="png", dpi=150)
-        mask = os.umask(0)
-        os.umask(mask)
-        os.chmod(tmp, 0o666 & ~mask)
-        os.replace(tmp, path)
-    except BaseException:
-        if os.path.exists(tmp):
-            os.unlink(tmp)
-        raise
+        figure_output.save_png(fig, path, dpi=150)
     finally:
         plt.close(fig)
     if not quiet:

@@ -1,0 +1,100 @@
+"""What every plotting script shares: interruption and atomic PNG output (standard library only).
+
+Import it and call install() before numpy and matplotlib, so that a Ctrl-C during those slow
+imports is handled too.
+
+The contract with the programs that run the scripts (plan_scene, paper_experiments, ...):
+  - SIGINT (Ctrl-C) exits 130 and SIGTERM 143 (128 + the signal), after removing the
+    temporary file being written, with at most one line on stderr and no traceback;
+  - a PNG is rendered into a temporary file beside its target, named
+    .<target name>.tmp.<pid>.<random> (the C++ outputs' pattern), and renamed over the target
+    only when complete: an interrupted or failed draw leaves no partial file and keeps the
+    file that was there before;
+  - a signal the parent set to be ignored stays ignored (nohup, a background job).
+A caller treats exit 130/143, or death by a signal, as "interrupted" (and exits 130 itself).
+"""
+
+import os
+import signal
+import sys
+import tempfile
+
+_STOP_SIGNALS = (signal.SIGINT, signal.SIGTERM)
+_state = {"prog": "plot", "temporaries": set(), "target": None}
+
+
+def _say(line):
+    try:
+        sys.stderr.write(line + "\n")
+        sys.stderr.flush()
+    except (OSError, ValueError):  # stderr closed or a broken pipe: exit quietly all the same
+        pass
+
+
+def _on_signal(signum, frame):
+    # Exit from the handler itself: no exception can be caught and swallowed on the way up, and
+    # nothing is left to unwind (the figure is not written either way).
+    for s in _STOP_SIGNALS:
+        signal.signal(s, signal.SIG_IGN)
+    for tmp in list(_state["temporaries"]):
+        try:
+            os.unlink(tmp)
+        except OSError:
+            pass
+    target = _state["target"]
+    name = signal.Signals(signum).name
+    _say(f"{_state['prog']}: interrupted ({name})" + (f"; {target} not written" if target else ""))
+    os._exit(128 + signum)
+
+
+def install(prog):
+    """Handle SIGINT and SIGTERM as above (unless inherited as ignored)."""
+    _state["prog"] = prog
+    for s in _STOP_SIGNALS:
+        if signal.getsignal(s) != signal.SIG_IGN:
+            signal.signal(s, _on_signal)
+
+
+def _blocked():
+    """Context: the stop signals held back, so that creating (or renaming) a temporary and
+    recording it happen together; a pending signal is handled when they are let through."""
+
+    class Block:
+        def __enter__(self):
+            self.old = signal.pthread_sigmask(signal.SIG_BLOCK, _STOP_SIGNALS)
+
+        def __exit__(self, *exc):
+            signal.pthread_sigmask(signal.SIG_SETMASK, self.old)
+            return False
+
+    return Block()
+
+
+def save_png(fig, path, **savefig_args):
+    """fig.savefig(path) atomically. Raises OSError (and whatever savefig raises) with the
+    temporary removed and the previous file at path untouched."""
+    directory = os.path.dirname(os.path.abspath(path))
+    os.makedirs(directory, exist_ok=True)
+    _state["target"] = path
+    with _blocked():
+        fd, tmp = tempfile.mkstemp(prefix=f".{os.path.basename(path)}.tmp.{os.getpid()}.", dir=directory)
+        _state["temporaries"].add(tmp)
+    try:
+        umask = os.umask(0)
+        os.umask(umask)
+        os.fchmod(fd, 0o666 & ~umask)  # mkstemp makes it 0600; a figure gets the usual permissions
+        with os.fdopen(fd, "wb") as f:
+            fig.savefig(f, format="png", **savefig_args)
+        with _blocked():
+            os.replace(tmp, path)
+            _state["temporaries"].discard(tmp)
+            _state["target"] = None
+    except BaseException:
+        with _blocked():
+            try:
+                os.unlink(tmp)
+            except OSError:
+                pass
+            _state["temporaries"].discard(tmp)
+            _state["target"] = None
+        raise
