@@ -10,12 +10,15 @@ The contract with the programs that run the scripts (plan_scene, paper_experimen
     .<target name>.tmp.<pid>.<random> (the C++ outputs' pattern), and renamed over the target
     only when complete: an interrupted or failed draw leaves no partial file and keeps the
     file that was there before;
-  - a signal the parent set to be ignored stays ignored (nohup, a background job).
+  - a signal the parent set to be ignored stays ignored (nohup, a background job);
+  - a target that is a directory, a device, a FIFO or in a directory that cannot be written is
+    refused before anything is drawn; a symbolic link is written through (to what it names).
 A caller treats exit 130/143, or death by a signal, as "interrupted" (and exits 130 itself).
 """
 
 import os
 import signal
+import stat
 import sys
 import tempfile
 
@@ -70,10 +73,39 @@ def _blocked():
     return Block()
 
 
+class TargetError(OSError):
+    """A path a figure cannot be written to; str() says why."""
+
+
+def check_target(path):
+    """The file to write for `path` (a symbolic link followed), checked before any work.
+    Raises TargetError naming the reason."""
+    real = os.path.realpath(path)
+    try:
+        st = os.stat(real)
+    except FileNotFoundError:
+        st = None
+    except OSError as exc:
+        raise TargetError(f"{path}: {exc.strerror}") from None
+    if st is not None and stat.S_ISDIR(st.st_mode):
+        raise TargetError(f"{path}: it is a directory")
+    if st is not None and not stat.S_ISREG(st.st_mode):
+        raise TargetError(f"{path}: not a regular file (a device, FIFO or socket is never replaced)")
+    parent = os.path.dirname(real)
+    while not os.path.lexists(parent):  # created by save_png
+        parent = os.path.dirname(parent)
+    if not os.path.isdir(parent):
+        raise TargetError(f"{path}: {parent} is not a directory")
+    if not os.access(parent, os.W_OK | os.X_OK):
+        raise TargetError(f"{path}: no permission to write in {parent}")
+    return real
+
+
 def save_png(fig, path, **savefig_args):
-    """fig.savefig(path) atomically. Raises OSError (and whatever savefig raises) with the
-    temporary removed and the previous file at path untouched."""
-    directory = os.path.dirname(os.path.abspath(path))
+    """fig.savefig(path) atomically. Raises OSError (TargetError for a bad target, and whatever
+    savefig raises) with the temporary removed and the previous file at path untouched."""
+    path = check_target(path)
+    directory = os.path.dirname(path)
     os.makedirs(directory, exist_ok=True)
     _state["target"] = path
     with _blocked():

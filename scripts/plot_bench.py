@@ -122,6 +122,8 @@ def save(fig, path, quiet):
     # Written completely or not at all: a temporary file in the same directory, then renamed.
     try:
         figure_output.save_png(fig, path, dpi=130)
+    except figure_output.TargetError as e:
+        fail(f"cannot write {e}")
     except OSError as e:
         fail(f"cannot write {path}: {e}")
     if not quiet:
@@ -134,6 +136,10 @@ def main():
     parser.add_argument("out", help="the PNG to write")
     parser.add_argument("--quiet", action="store_true", help="print nothing on success")
     args = parser.parse_args()
+    try:
+        figure_output.check_target(args.out)  # before the work
+    except OSError as e:
+        fail(f"cannot write {e}")
     data = load(args.results)
     pagmo = data.get("pagmo", [])
     panels = 3 if pagmo else 2

@@ -79,7 +79,7 @@ class _NotFast(Exception):
 
 def _parse_rows(piece, dtype):
     """Rows '[a, b, c]' (with commas and whitespace between them) -> (n, 3) array."""
-    flat = piece.translate(None, b"[] \t\r\n").strip(b",")  # numpy parses it twice as fast bare
+    flat = piece.translate(None, b"[] \t\r\n").strip(b",")  # numpy parses bare numbers faster
     if flat.translate(None, b"0123456789+-.eE,"):
         raise _NotFast()
     rows = piece.count(b"[")
@@ -91,7 +91,7 @@ def _parse_rows(piece, dtype):
 
 def _read_fast(path):
     """The result with every "vertices", "triangles" and "backbone" array of 3-vectors parsed
-    by numpy in chunks (json.load of a 2M-triangle mesh takes gigabytes)."""
+    by numpy in chunks (json.load would make a Python object of every number)."""
     arrays, text = [], []
     with open(path, "rb") as f:
         buf, eof = b"", False
@@ -111,7 +111,8 @@ def _read_fast(path):
                 buf, eof = more(buf[len(buf) - keep:])
                 continue
             dtype = np.int64 if m.group(1) == b"triangles" else np.float64
-            text.append(buf[:m.start()] + b'"' + m.group(1) + b'": "\\u0000arcik array ' + str(len(arrays)).encode() + b'"')
+            text.append(buf[:m.start()] + b'"' + m.group(1) + b'": "\\u0000arcik array '
+                        + str(len(arrays)).encode() + b'"')
             buf, parts = buf[m.end():], []
             while True:  # inside the array: whole rows at a time
                 s = len(buf) - len(buf.lstrip())
@@ -452,6 +453,12 @@ def main():
                     help="draw only the IK runs or only the trajectory snapshots")
     ap.add_argument("--view", nargs=2, type=float, default=(22, -60), metavar=("ELEV", "AZIM"))
     args = ap.parse_args()
+    try:
+        out = figure_output.check_target(args.out)  # before the work
+    except figure_output.TargetError as exc:
+        fail(f"cannot write {exc}")
+    if out == os.path.realpath(args.result):
+        fail(f"the figure {args.out} would replace its input {args.result}", 2)
     data = load_result(args.result)
 
     if args.only == "runs":
@@ -537,6 +544,8 @@ def main():
     try:
         figure_output.save_png(fig, args.out, dpi=110, bbox_inches="tight",
                                metadata={"Description": caption or "drawn in full"})
+    except figure_output.TargetError as exc:
+        fail(f"cannot write {exc}")
     except Exception as exc:  # the temporary is gone and what was at the target kept
         fail(f"cannot write {args.out}: {exc}")
     return 0

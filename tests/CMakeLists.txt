@@ -82,6 +82,18 @@ if(TARGET plan_scene)
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/apps/check_interrupt.sh $<TARGET_FILE:plan_scene>
                    ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/plan_scene_interrupt)
   set_tests_properties(plan_scene_interrupt PROPERTIES LABELS apps TIMEOUT 120)
+  # The plotting scripts (docs/errors.md E38-E40): large scenes within 500 MB, interruption and
+  # write failures leave nothing behind.
+  if(ARCIK_HAVE_MATPLOTLIB EQUAL 0)
+    add_test(NAME plot_scene_large_figures
+             COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/apps/check_figure_limits.py large
+                     $<TARGET_FILE:plan_scene> ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/plot_scene_large)
+    set_tests_properties(plot_scene_large_figures PROPERTIES LABELS apps TIMEOUT 300)
+    add_test(NAME plot_scripts_interrupt
+             COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/apps/check_figure_limits.py interrupt
+                     ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/plot_scripts_interrupt)
+    set_tests_properties(plot_scripts_interrupt PROPERTIES LABELS apps TIMEOUT 180)
+  endif()
 endif()
 if(TARGET confined_experiment)
   add_test(NAME confined_experiment_smoke
