@@ -9,7 +9,8 @@ The contract with the programs that run the scripts (plan_scene, paper_experimen
   - a PNG is rendered into a temporary file beside its target, named
     .<target name>.tmp.<pid>.<random> (the C++ outputs' pattern), and renamed over the target
     only when complete: an interrupted or failed draw leaves no partial file and keeps the
-    file that was there before;
+    file that was there before; a temporary of the same target whose process is gone (SIGKILL
+    cannot be handled) is removed by the next write;
   - a signal the parent set to be ignored stays ignored (nohup, a background job);
   - a target that is a directory, a device, a FIFO or in a directory that cannot be written is
     refused before anything is drawn; a symbolic link is written through (to what it names).
@@ -101,12 +102,37 @@ def check_target(path):
     return real
 
 
+def _remove_stale(directory, name):
+    """Temporaries of `name` left by a process that no longer exists (SIGKILL, a power cut)."""
+    prefix = f".{name}.tmp."
+    try:
+        entries = [e for e in os.listdir(directory) if e.startswith(prefix)]
+    except OSError:
+        return
+    for entry in entries:
+        pid = entry[len(prefix):].split(".", 1)[0]
+        if not pid.isdigit() or int(pid) == os.getpid():
+            continue
+        try:
+            os.kill(int(pid), 0)
+            continue  # alive (or another user's): not ours to touch
+        except ProcessLookupError:
+            pass
+        except OSError:
+            continue
+        try:
+            os.unlink(os.path.join(directory, entry))
+        except OSError:
+            pass
+
+
 def save_png(fig, path, **savefig_args):
     """fig.savefig(path) atomically. Raises OSError (TargetError for a bad target, and whatever
     savefig raises) with the temporary removed and the previous file at path untouched."""
     path = check_target(path)
     directory = os.path.dirname(path)
     os.makedirs(directory, exist_ok=True)
+    _remove_stale(directory, os.path.basename(path))
     _state["target"] = path
     with _blocked():
         fd, tmp = tempfile.mkstemp(prefix=f".{os.path.basename(path)}.tmp.{os.getpid()}.", dir=directory)

@@ -9,7 +9,7 @@
       E39: SIGINT and SIGTERM at start-up and in the middle of writing the PNG: exit 130 / 143,
       one line and no traceback on stderr, no temporary left, the previous file unchanged.
       E40: a PNG that cannot be written (the target a directory, its parent a file): exit 1,
-      one line, no temporary left, nothing replaced.
+      one line, no temporary left, nothing replaced; a killed run's temporary removed later.
 
 Run with /usr/bin/python3 (Debian's numpy and matplotlib). Exit 0 when every check passes.
 """
@@ -355,6 +355,13 @@ def interrupt(source, work):
           and not [f for f in os.listdir(os.path.join(work, "scene")) if ".tmp." in f],
           f"plot_bench to a directory: exit 1, one line, no temporary ({r.returncode}, {err!r})")
 
+    # A temporary left by a killed run (SIGKILL cannot be handled) goes with the next write.
+    dead = subprocess.Popen(["true"])
+    dead.wait()
+    stale = os.path.join(work, "bench", f".bench.png.tmp.{dead.pid}.x1y2z3")
+    with open(stale, "w") as f:
+        f.write("left by a killed run")
+
     # Not interrupted, the same scripts write their figures (the inputs above are good ones).
     for name, cmd, png in (("plot_experiments", [PYTHON, os.path.join(scripts, "plot_experiments.py"), exp,
                                                   "--experiments", "1", "--quiet"],
@@ -368,6 +375,7 @@ def interrupt(source, work):
             check(True, f"{name} uninterrupted writes a valid PNG")
         except (OSError, ValueError) as exc:
             check(False, f"{name} uninterrupted writes a valid PNG ({exc})")
+    check(not os.path.exists(stale), "a dead process's temporary of the same figure is removed")
 
 
 def main():
