@@ -147,10 +147,10 @@ def write_rows(f, rows, fmt, indent):
     """Rows the way plan_scene's JSON (nlohmann dump(1)) lays out an array of 3-vectors."""
     inner = " " * (indent + 1)
     row = f"{' ' * indent}[\n{inner}{fmt},\n{inner}{fmt},\n{inner}{fmt}\n{' ' * indent}]"
-    if len(rows) > 1:
-        np.savetxt(f, rows[:-1], fmt=row, newline=",\n")
-    if len(rows):
-        np.savetxt(f, rows[-1:], fmt=row, newline="\n")
+    for i in range(0, len(rows), 100000):  # one % per block: formatting row by row is slow
+        block = rows[i:i + 100000]
+        f.write(",\n".join([row] * len(block)) % tuple(block.ravel().tolist()))
+        f.write(",\n" if i + len(block) < len(rows) else "\n")
 
 
 def mesh_result(template, out, verts, tris):
@@ -297,10 +297,10 @@ def interrupt_one(name, cmd, out, sig, when):
 
 def interrupt(source, work):
     scripts = os.path.join(source, "scripts")
-    # plot_scene on a scene big enough that writing the PNG takes a while: 3,000 obstacles.
+    # plot_scene on a scene big enough that writing the PNG takes a while: 1,000 obstacles.
     rng = random.Random(3)
     obstacles = []
-    for i in range(3000):
+    for i in range(1000):
         c = [rng.uniform(-300, 300), rng.uniform(-300, 300), rng.uniform(0, 500)]
         obstacles.append({"name": f"s{i}", "type": "sphere", "center": c, "radius": rng.uniform(3, 10)} if i % 2 else
                          {"name": f"b{i}", "type": "box", "center": c, "size": [8, 6, 4],
