@@ -403,12 +403,16 @@ def draw_obstacles(ax, obstacles, interest, notes):
     else:
         k = len(order)
     markers = np.sort(order[k:])
+    # One collection gets one depth for all its polygons: it would hide the robot wherever it
+    # sorts in front. In a reduced figure the robot is drawn over the obstacles instead.
+    ax.computed_zorder = False
     if parts:
         quads = np.concatenate(parts)
-        ax.add_collection3d(Poly3DCollection(quads, facecolors=shaded_colours(quads), linewidth=0))
+        ax.add_collection3d(Poly3DCollection(quads, facecolors=shaded_colours(quads), linewidth=0, zorder=1))
     if len(markers):
         m = centres[markers]
-        ax.scatter(m[:, 0], m[:, 1], m[:, 2], s=4, color="0.45", alpha=0.5, linewidths=0, depthshade=False)
+        ax.scatter(m[:, 0], m[:, 1], m[:, 2], s=4, color="0.45", alpha=0.5, linewidths=0, depthshade=False,
+                   zorder=1)
     notes.append(f"showing {k:,} of {len(obstacles):,} obstacles as surfaces (the nearest to the robot and "
                  f"goal, coarse), {len(markers):,} as markers")
 
