@@ -17,7 +17,8 @@ Search::Search(const IkProblem& problem, const SolveOptions& options)
       upper_(problem.robot().upperBounds()),
       range_(upper_ - lower_),
       best_(problem.robot().straightConfiguration()),
-      start_(std::chrono::steady_clock::now()) {
+      start_(std::chrono::steady_clock::now()),
+      last_poll_(start_) {
   // Reserved up to a cap: iterations may be huge when a time limit or evaluation cap is what
   // ends the search (INT_MAX would reserve 17 GB); past the cap the history grows per iteration.
   history_.reserve(std::min<std::size_t>(static_cast<std::size_t>(options.iterations) + 1, std::size_t{1} << 16));
@@ -35,19 +36,38 @@ bool Search::budgetCheck() {
     stop_ = Stop::Evaluations;
     return false;
   }
-  // The clock costs about as much as an evaluation: look at it (and the stop flag) every 16.
-  if ((evaluations_ & 15) == 0) {
-    if (stopRequested()) {
-      stop_ = Stop::Requested;
-      return false;
-    }
-    if (options_.time_limit_ms > 0.0 && elapsedMs() >= options_.time_limit_ms) {
-      stop_ = Stop::Time;
-      return false;
-    }
-  }
+  if (evaluations_ >= next_poll_) return poll();
+  scheduleCheck();
   return true;
 }
+
+bool Search::poll() {
+  const auto now = std::chrono::steady_clock::now();
+  if (stopRequested())
+    stop_ = Stop::Requested;
+  else if (options_.time_limit_ms > 0.0 &&
+           std::chrono::duration<double, std::milli>(now - start_).count() >= options_.time_limit_ms)
+    stop_ = Stop::Time;
+  // The next poll after as many evaluations as took kPollNs at the rate since the last one.
+  const long long done = evaluations_ - last_poll_evaluations_;
+  if (done > 0) {
+    const double ns = std::chrono::duration<double, std::nano>(now - last_poll_).count();
+    const double fit = ns > 0.0 ? kPollNs * static_cast<double>(done) / ns : double(kMaxPollInterval);
+    poll_interval_ = fit >= double(kMaxPollInterval) ? kMaxPollInterval : std::max(1LL, static_cast<long long>(fit));
+  }
+  last_poll_ = now;
+  last_poll_evaluations_ = evaluations_;
+  next_poll_ = evaluations_ + poll_interval_;
+  scheduleCheck();
+  return stop_ == Stop::None;
+}
+
+void Search::scheduleCheck() {
+  next_check_ = next_poll_;
+  if (options_.max_evaluations > 0) next_check_ = std::min(next_check_, options_.max_evaluations);
+}
+
+bool Search::keepGoing() { return stop_ == Stop::None && poll(); }
 
 double Search::evaluate(const Eigen::VectorXd& q) {
   if (!budgetLeft()) return std::numeric_limits<double>::infinity();
@@ -63,14 +83,15 @@ void Search::evaluateBatch(const Eigen::Ref<const Eigen::MatrixXd>& x, Eigen::Re
   if (f.size() != n) throw ParameterError("f", "needs one entry per column of the batch");
   f.setConstant(std::numeric_limits<double>::infinity());
   if (batch_error_sq_.size() < n) batch_error_sq_.resize(n);
-  constexpr Eigen::Index kClockEvery = 64;
+  constexpr Eigen::Index kChunk = 64;
+  const bool terms = !problem_.terms().empty();
   for (Eigen::Index first = 0; first < n;) {
     if (stop_ != Stop::None) return;
     if (stopRequested()) {
       stop_ = Stop::Requested;
       return;
     }
-    Eigen::Index m = std::min(n - first, kClockEvery);
+    Eigen::Index m = std::min(n - first, kChunk);
     if (options_.max_evaluations > 0) {
       const long long left = options_.max_evaluations - evaluations_;
       if (left <= 0) {
@@ -79,17 +100,27 @@ void Search::evaluateBatch(const Eigen::Ref<const Eigen::MatrixXd>& x, Eigen::Re
       }
       if (left < m) m = static_cast<Eigen::Index>(left);
     }
-    // The clock as in evaluate(): when this chunk holds an evaluation whose count is a
-    // multiple of 16 (so small batches, as ABC's, do not read it more often).
-    const long long e = evaluations_;
-    const bool clock_due = (e & 15) == 0 || (e >> 4) != ((e + m - 1) >> 4);
-    if (options_.time_limit_ms > 0.0 && clock_due && elapsedMs() >= options_.time_limit_ms) {
-      stop_ = Stop::Time;
-      return;
-    }
+    // The flag and the clock as in evaluate(): when this chunk holds the next poll point.
+    if (next_poll_ < evaluations_ + m && !poll()) return;
+    auto fm = f.segment(first, m);
     auto e2 = batch_error_sq_.segment(first, m);
-    problem_.objectives(x.middleCols(first, m), ws_, f.segment(first, m), e2);
-    evaluations_ += m;
+    if (!terms) {
+      problem_.objectives(x.middleCols(first, m), ws_, fm, e2);
+      evaluations_ += m;
+    } else {
+      // IkProblem::objectives() split up, the same sums: the tips of the chunk at once, then
+      // the terms column by column, each counted and polled for as in evaluate().
+      problem_.positionObjectives(x.middleCols(first, m), ws_, fm, e2);
+      Eigen::Index done = 0;
+      for (; done < m && budgetLeft(); ++done) {
+        ws_.column = x.col(first + done);
+        const Eigen::Vector3d tip = ws_.tips.col(done);
+        fm[done] += problem_.termsObjective(ws_.column, tip, ws_);
+        ++evaluations_;
+      }
+      if (done < m) fm.tail(m - done).setConstant(std::numeric_limits<double>::infinity());
+      m = done;
+    }
     // Noting the columns in turn leaves the first one of smallest f as the best: note only it.
     Eigen::Index b = -1;
     double fb = best_objective_;
@@ -131,22 +162,28 @@ bool Search::residualsAndJacobian(const Eigen::VectorXd& q, Eigen::VectorXd& r, 
   jac.topRows<3>() = -jpos_;
   problem_.residuals(q, ws_);
   r = ws_.residuals;
+  ++evaluations_;
+  bool complete = true;
   if (m > 3) {
     // Terms have no analytic derivative in general; forward differences, one step per variable,
-    // taken towards the interior so every probe stays within the bounds.
+    // taken towards the interior so every probe stays within the bounds. Each is an evaluation.
     qh_ = q;
     for (int j = 0; j < n; ++j) {
+      if (!budgetLeft()) {
+        complete = false;
+        break;
+      }
       const double h = 1e-7 * std::max(1.0, range_[j]);
       const double step = q[j] + h <= upper_[j] ? h : -h;
       qh_[j] = q[j] + step;
       problem_.residuals(qh_, ws_);
+      ++evaluations_;
       jac.col(j).tail(m - 3) = (ws_.residuals.tail(m - 3) - r.tail(m - 3)) / step;
       qh_[j] = q[j];
     }
   }
-  ++evaluations_;
   noteCandidate(q, 0.5 * r.squaredNorm(), r.head<3>().squaredNorm());
-  return true;
+  return complete;
 }
 
 bool Search::converged() {

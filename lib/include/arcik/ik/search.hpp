@@ -35,8 +35,9 @@ class Search {
   // f of every column of x (each within the bounds) into f, with the tips in one batched FK
   // call (IkProblem::objectives): the same accounting as evaluate() on the columns in order.
   // Columns past the evaluation cap, or every column once a stop condition holds, get +infinity
-  // and are not evaluated; the clock is read in chunks of at most 64 columns that contain an
-  // evaluation whose count is a multiple of 16 (evaluate() reads it every 16 evaluations). The
+  // and are not evaluated. The tips are computed in chunks of at most 64 columns; the stop flag
+  // is read before every chunk, the clock when the chunk holds a poll point (see budgetLeft),
+  // and with extra terms both are polled between the columns as in evaluate(). The
   // best is tracked column by column. A batch is
   // evaluated whole even when one of its columns converges (stop_at_tolerance then stops at the
   // next nextIteration()). No allocation once a batch of this size has been seen.
@@ -85,9 +86,16 @@ class Search {
 
   // The stacked residual vector r(q) (position x_d - x(q) first, then the terms) and its
   // Jacobian dr/dq: analytic for the position, forward differences for the terms. Counts one
-  // evaluation and tracks the best like evaluate(); returns false (touching nothing) once the
-  // budget is spent. `r` and `jac` are resized only when their shape differs.
+  // evaluation for r(q) (the analytic position Jacobian comes with it) and one per difference
+  // column when there are terms (1 + dim() in all), and tracks the best like evaluate(). Returns
+  // false once the budget is spent or a stop condition holds, before r(q) (touching nothing) or
+  // between the columns (the Jacobian is then incomplete; r(q) was counted and tracked).
+  // `r` and `jac` are resized only when their shape differs.
   bool residualsAndJacobian(const Eigen::VectorXd& q, Eigen::VectorXd& r, Eigen::MatrixXd& jac);
+
+  // Reads the stop flag and the clock now, for long computations between evaluations (LM's
+  // linear algebra on large robots). Returns whether the search may go on.
+  bool keepGoing();
 
   // Whether the best so far is within tolerance_mm and satisfies every term.
   bool converged();
@@ -97,15 +105,22 @@ class Search {
  private:
   enum class Stop { None, Evaluations, Time, Cancelled, Requested, Converged };
   bool stopRequested() const { return arcik::stopRequested(options_.stop); }
-  // Whether another evaluation may be made. The common case (no stop yet, under the cap, not
-  // an evaluation at which the clock and stop flag are read) inline; the rest in budgetCheck().
+  // Whether another evaluation may be made. The common case (no stop yet, before the next
+  // check: the evaluation cap or the next poll of the stop flag and the clock) inline; the rest
+  // in budgetCheck(). Polls are spaced by the work measured between them: every
+  // kMaxPollInterval evaluations when they are cheap, down to every evaluation when one takes
+  // longer than kPollNs, so a poll comes at least every kPollNs of work or every evaluation.
   bool budgetLeft() {
-    if (stop_ == Stop::None && (evaluations_ & 15) != 0 &&
-        (options_.max_evaluations <= 0 || evaluations_ < options_.max_evaluations))
-      return true;
+    if (stop_ == Stop::None && evaluations_ < next_check_) return true;
     return budgetCheck();
   }
   bool budgetCheck();
+  // Reads the stop flag and the clock (sets stop_), and schedules the next poll from the time
+  // per evaluation since the last one. Returns stop_ == Stop::None.
+  bool poll();
+  void scheduleCheck();
+  static constexpr long long kMaxPollInterval = 16;
+  static constexpr double kPollNs = 250e3;
   double acceptWithTerms(const Eigen::Ref<const Eigen::VectorXd>& q, Eigen::Index column);
   void noteCandidate(const Eigen::Ref<const Eigen::VectorXd>& q, double f, double position_error_sq) {
     if (f < best_objective_) noteBest(q, f, position_error_sq);
@@ -128,11 +143,16 @@ class Search {
   Eigen::VectorXd ahead_f_, ahead_error_sq_, ahead_q_;
   Matrix3X ahead_tips_;
   long long evaluations_ = 0;
+  long long next_poll_ = 0;      // evaluation count at which the flag and the clock are read next
+  long long next_check_ = 0;     // min(next_poll_, the cap): budgetLeft's fast path ends there
+  long long poll_interval_ = 1;  // evaluations between polls (1..kMaxPollInterval)
+  long long last_poll_evaluations_ = 0;
   int iteration_ = -1;
   bool open_ = false;  // an iteration was started and not yet closed by nextIteration()
   Stop stop_ = Stop::None;
   std::vector<double> history_;
   std::chrono::steady_clock::time_point start_;
+  std::chrono::steady_clock::time_point last_poll_;
 };
 
 }  // namespace arcik::detail

@@ -37,8 +37,48 @@ void LmSolver::search(detail::Search& s) const {
 
 namespace detail {
 
+namespace {
+// Up to this cost of the dense normal equations (m n^2 for J^T J, n^3 for the factorisation)
+// they are formed and factorised; beyond, conjugate gradients (run()).
+constexpr double kDenseWork = 4e6;
+bool denseSolve(const Search& s) {
+  const double m = s.problem().numResiduals(), n = s.dim();
+  return (m + n) * n * n <= kDenseWork;
+}
+}  // namespace
+
 LevenbergMarquardt::LevenbergMarquardt(Search& s, const LmParams& params)
-    : s_(s), p_(params), g_(s.dim()), step_(s.dim()), q_trial_(s.dim()), h_(s.dim(), s.dim()), ldlt_(s.dim()) {}
+    : s_(s), p_(params), dense_(denseSolve(s)), g_(s.dim()), step_(s.dim()), q_trial_(s.dim()),
+      h_(dense_ ? s.dim() : 0, dense_ ? s.dim() : 0), ldlt_(dense_ ? s.dim() : 0) {}
+
+bool LevenbergMarquardt::solveCg(double lambda) {
+  // Hestenes & Stiefel 1952 on (J^T J + lambda I) d = -g over the free variables, J^T J never
+  // formed (each product costs 4 m n instead of m n^2 once). Stopped early, every iterate from
+  // d = 0 still lowers the model (Steihaug 1983). The flag and the clock between iterations.
+  const int n = s_.dim();
+  step_.setZero();
+  res_ = -g_;
+  dir_ = res_;
+  double rr = res_.squaredNorm();
+  const double rr_end = 1e-20 * rr;
+  for (int k = 0; k < n && rr > rr_end; ++k) {
+    if (!s_.keepGoing()) return false;
+    jd_.noalias() = jac_ * dir_;
+    ad_.noalias() = jac_.transpose() * jd_;
+    ad_ += lambda * dir_;
+    for (int j = 0; j < n; ++j)
+      if (frozen_[j]) ad_[j] = 0.0;
+    const double curvature = dir_.dot(ad_);
+    if (!(curvature > 0.0)) break;
+    const double alpha = rr / curvature;
+    step_ += alpha * dir_;
+    res_ -= alpha * ad_;
+    const double rr_next = res_.squaredNorm();
+    dir_ = res_ + (rr_next / rr) * dir_;
+    rr = rr_next;
+  }
+  return true;
+}
 
 double LevenbergMarquardt::run(Eigen::VectorXd& q) {
   const int n = s_.dim();
@@ -50,20 +90,30 @@ double LevenbergMarquardt::run(Eigen::VectorXd& q) {
   for (int it = 0; it < p_.max_iterations && !s_.converged(); ++it) {
     // Gauss-Newton model: minimise |r + J d|^2 + lambda |d|^2.
     g_.noalias() = jac_.transpose() * r_;
-    h_.noalias() = jac_.transpose() * jac_;
-    if (lambda < 0.0) lambda = p_.initial_damping * std::max(h_.diagonal().maxCoeff(), 1e-12);
-    h_.diagonal().array() += lambda;
-    // Variables on a bound whose descent direction points outwards are frozen for this step.
-    for (int j = 0; j < n; ++j) {
-      if ((q[j] <= lo[j] && g_[j] > 0.0) || (q[j] >= hi[j] && g_[j] < 0.0)) {
-        h_.row(j).setZero();
-        h_.col(j).setZero();
-        h_(j, j) = 1.0;
-        g_[j] = 0.0;
+    if (dense_) {
+      h_.noalias() = jac_.transpose() * jac_;
+      if (lambda < 0.0) lambda = p_.initial_damping * std::max(h_.diagonal().maxCoeff(), 1e-12);
+      h_.diagonal().array() += lambda;
+      // Variables on a bound whose descent direction points outwards are frozen for this step.
+      for (int j = 0; j < n; ++j) {
+        if ((q[j] <= lo[j] && g_[j] > 0.0) || (q[j] >= hi[j] && g_[j] < 0.0)) {
+          h_.row(j).setZero();
+          h_.col(j).setZero();
+          h_(j, j) = 1.0;
+          g_[j] = 0.0;
+        }
       }
+      ldlt_.compute(h_);
+      step_ = ldlt_.solve(-g_);
+    } else {
+      if (lambda < 0.0) lambda = p_.initial_damping * std::max(jac_.colwise().squaredNorm().maxCoeff(), 1e-12);
+      frozen_.resize(n);
+      for (int j = 0; j < n; ++j) {
+        frozen_[j] = (q[j] <= lo[j] && g_[j] > 0.0) || (q[j] >= hi[j] && g_[j] < 0.0);
+        if (frozen_[j]) g_[j] = 0.0;
+      }
+      if (!solveCg(lambda)) break;
     }
-    ldlt_.compute(h_);
-    step_ = ldlt_.solve(-g_);
     q_trial_ = (q + step_).cwiseMax(lo).cwiseMin(hi);
     if ((q_trial_ - q).norm() <= p_.min_step || !q_trial_.allFinite()) break;
     if (!s_.residualsAndJacobian(q_trial_, r_trial_, jac_trial_)) break;

@@ -2,10 +2,13 @@
 // Projected Levenberg-Marquardt on the stacked residuals of an IkProblem (Levenberg 1944,
 // Marquardt 1963; damping update after Nielsen 1999), with the analytic position Jacobian.
 // Bounds are kept by projecting each step onto the box and freezing variables that sit on a
-// bound with the gradient pointing outwards (a simple active set).
+// bound with the gradient pointing outwards (a simple active set). Small problems solve the
+// damped normal equations densely (LDLT); large ones (many sections, many capsules) by
+// conjugate gradients, which can stop between iterations (docs/solvers.md).
 
 #include <Eigen/Cholesky>
 #include <Eigen/Core>
+#include <vector>
 
 #include "arcik/ik/solver.hpp"
 
@@ -50,11 +53,18 @@ class LevenbergMarquardt {
   double run(Eigen::VectorXd& q);
 
  private:
+  // The step of the damped system by conjugate gradients into step_; false when a stop
+  // condition ended it.
+  bool solveCg(double lambda);
+
   Search& s_;
   const LmParams& p_;
+  bool dense_;  // normal equations formed and factorised (small problems)
   Eigen::VectorXd r_, r_trial_, g_, step_, q_trial_;
   Eigen::MatrixXd jac_, jac_trial_, h_;
   Eigen::LDLT<Eigen::MatrixXd> ldlt_;
+  Eigen::VectorXd res_, dir_, jd_, ad_;  // conjugate gradients
+  std::vector<char> frozen_;
 };
 
 }  // namespace detail
