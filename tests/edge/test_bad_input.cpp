@@ -9,6 +9,7 @@
 #include "arcik/analysis/scene_runs.hpp"
 #include "arcik/collision/collision_world.hpp"
 #include "arcik/errors.hpp"
+#include "arcik/ik/closeness_term.hpp"
 #include "arcik/ik/solver_factory.hpp"
 #include "arcik/ik/solvers/ga.hpp"
 #include "arcik/ik/solvers/pso.hpp"
@@ -251,6 +252,7 @@ TEST_CASE("E23 every length, radius, size, margin, weight and tolerance is bound
   ChainOptions ch;
   ch.closeness_weight = 1e300;
   CHECK_THROWS_WITH(ch.validate(), Catch::StartsWith("ChainOptions::closeness_weight"));
+  CHECK_THROWS_WITH(ClosenessTerm(Eigen::VectorXd::Zero(4), 1e300), Catch::StartsWith("ClosenessTerm::weight"));
 }
 
 TEST_CASE("E23 the largest valid sizes give finite objectives, never null", "[errors][edge]") {

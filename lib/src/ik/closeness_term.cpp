@@ -3,12 +3,14 @@
 #include <cmath>
 
 #include "arcik/errors.hpp"
+#include "arcik/limits.hpp"
 
 namespace arcik {
 
 ClosenessTerm::ClosenessTerm(Eigen::VectorXd seed, double weight)
     : seed_(std::move(seed)), weight_(weight), sqrt_weight_(std::sqrt(weight)) {
-  require(std::isfinite(weight) && weight > 0.0, "ClosenessTerm::weight", "must be a finite number > 0");
+  require(std::isfinite(weight) && weight > 0.0 && weight <= kMaxWeight, "ClosenessTerm::weight",
+          "must be a finite number in (0, 1e12]");
   require(seed_.size() > 0 && seed_.allFinite(), "ClosenessTerm::seed", "must be a non-empty finite configuration");
 }
 
