@@ -1060,7 +1060,9 @@ Scene parseScene(const std::string& yaml_text, const std::string& display_name) 
   try {
     scene.solver.options.validate(scene.robot);  // a second line of defence: the reader checks first
   } catch (const ParameterError& e) {
-    throw scene.errorAt("solver", e.what());
+    // Point at the key the field comes from (errorAt falls back to the enclosing section).
+    const std::string f = fieldName(e.field());
+    throw scene.errorAt(f == "tolerance_mm" ? "goal.tolerance" : "solver." + f, withoutField(e));
   }
   // The same for obstacles and collision options: the library's own validate(), so that the
   // reader and the collision layer cannot drift apart; errors point at the field in the file.
@@ -1078,7 +1080,14 @@ Scene parseScene(const std::string& yaml_text, const std::string& display_name) 
     } catch (const ParameterError& e) {
       if (e.field() == "IkGoalOptions::tolerance_mm")
         throw scene.errorAt("goal.tolerance", "must be > 0 when the scene has a planning section (a goal region)");
-      throw scene.errorAt("planning", e.what());
+      static const std::map<std::string, std::string> keys = {
+          {"time_limit_s", "time_limit"},         {"motion_tolerance_mm", "motion_tolerance"},
+          {"waypoint_spacing_rad", "waypoint_spacing"}, {"closeness_weight", "closeness_weight"},
+          {"candidates", "candidates"},           {"max_samples", "goal_samples"},
+          {"max_attempts", "goal_attempts"},      {"planner", "planner"}};
+      const auto k = keys.find(fieldName(e.field()));
+      throw scene.errorAt(k == keys.end() ? "planning" : "planning." + k->second,
+                          k == keys.end() ? e.what() : withoutField(e));
     }
   }
   return scene;
