@@ -2,9 +2,10 @@
 // Scene files: a robot, obstacles, a start configuration, a goal, solver and collision options,
 // in YAML (millimetres and radians). The complete format is docs/scene_format.md.
 //
-// Loading is strict: an unknown or duplicated key, a wrong type, a missing field, a non-finite
-// number, a non-positive size or an angle that looks like degrees is a SceneError pointing at
-// the file, line and column and naming the key, e.g.
+// Loading is strict: an unknown or duplicated key, a wrong type, a missing field, a non-finite,
+// unrepresentable (1e400, 1e-400) or tagged number, a number outside its documented range
+// (sizes <= 1e9 mm, ...), invalid UTF-8, a non-positive size or an angle that looks like
+// degrees is a SceneError pointing at the file, line and column and naming the key, e.g.
 //   scenes/x.yaml:7:5: obstacles[1].radius: must be > 0 (got -3)
 
 #include <Eigen/Core>
