@@ -571,16 +571,19 @@ TEST_CASE("E27 multi-MB words: no suggestion table, bounded echoes, fast", "[sce
     CHECK_THAT(e.what(), Catch::Contains(expected));
     CHECK(detail::invalidUtf8At(e.what()) == std::string::npos);
   };
-  // A 10 MB word anywhere (an obstacle type, a key, a number, a comment) is refused before
-  // parsing: yaml-cpp alone needs seconds for it.
+  // 10 MB anywhere (an obstacle type, a key, a number, a comment, a quoted name with spaces)
+  // is refused before parsing: yaml-cpp alone needs seconds for it.
   const std::string big(10u << 20, 'q');
   check(head + "obstacles: [{type: " + big + ", center: [0, 0, 0], radius: 1}]\n",
-        "big.yaml:3:20: a word of 10485760 bytes ('qqqq");
-  check(head + big + ": 1\n", "big.yaml:3:1: a word of 10485761 bytes");
+        "big.yaml:3:14: 10485766 bytes without a line break or any of , [ ] { } ('type: qqqq");
+  check(head + big + ": 1\n", "big.yaml:3:1: 10485763 bytes without a line break");
   check(head + "obstacles: [{type: sphere, center: [0, 0, 0], radius: " + std::string(5u << 20, '7') + "}]\n",
-        "a word of 5242880 bytes ('7777");
-  check(head + "# " + big + "\n", "no value in a scene file is longer than 4096 bytes");
-  check(head + "solver: {name: \"" + big + "\"}\n", "big.yaml:3:17: a word of 10485760 bytes");
+        "('radius: 7777");
+  check(head + "# " + big + "\n", "no value in a scene file is longer than 8192 bytes");
+  std::string spaced(10u << 20, ' ');
+  for (std::size_t i = 0; i < spaced.size(); i += 2) spaced[i] = 'w';
+  check(head + "solver: {name: \"" + spaced + "\"}\n", "big.yaml:3:10: 10485768 bytes without");
+  check(head + "robot_name: " + spaced + "\n", "big.yaml:3:1: ");
   // Words up to that limit reach their own checks: every echo is cut, with its total length.
   const std::string word(4000, 'q');
   const std::vector<std::string> texts = {

@@ -35,7 +35,7 @@ constexpr std::size_t kEchoBytes = 64;
 constexpr std::size_t kFileBytes = 512;
 constexpr std::size_t kKeyBytes = 160;
 constexpr std::size_t kMessageBytes = 360;
-constexpr std::size_t kMaxWordBytes = 4096;
+constexpr std::size_t kMaxStretchBytes = 8192;
 
 // The length of the valid UTF-8 sequence at s[i] (RFC 3629: no overlong forms, no surrogates,
 // at most U+10FFFF), 0 if there is none.
@@ -960,22 +960,24 @@ std::vector<YAML::Mark> documentStarts(const std::string& text, const Parser& p)
   return starts;
 }
 
-// No word of a scene (a run of bytes between whitespace, quotes and flow indicators) is longer
-// than kMaxWordBytes: the longest real ones are mesh paths (PATH_MAX 4096). yaml-cpp scans a
-// scalar at about 3 s per 10 MB, so a multi-MB word is refused here, before any parsing.
-void refuseLongWords(const std::string& text, const std::string& file) {
-  std::size_t start = 0, line = 1, line_start = 0;
+// No stretch of a scene without a line break or a flow indicator (, [ ] { }) is longer than
+// kMaxStretchBytes: the longest real scalars are mesh paths (PATH_MAX 4096). yaml-cpp scans a
+// scalar at about 3 s per 10 MB, so a multi-MB value (spaces and quotes included) is refused
+// here, before any parsing.
+void refuseLongStretches(const std::string& text, const std::string& file) {
+  std::size_t start = 0;
   for (std::size_t i = 0; i <= text.size(); ++i) {
     const char c = i < text.size() ? text[i] : '\n';
-    if (!std::strchr(" \t\r\n,[]{}\"'", c) || c == '\0') continue;
-    if (i - start > kMaxWordBytes) {
+    if (c != '\n' && c != ',' && c != '[' && c != ']' && c != '{' && c != '}') continue;
+    if (i - start > kMaxStretchBytes) {
+      const std::size_t from = std::min(text.find_first_not_of(" \t", start), i);
       // Lines and columns as yaml-cpp counts them (1-based; columns in bytes).
-      for (std::size_t k = line_start; k < start; ++k)
-        if (text[k] == '\n') ++line, line_start = k + 1;
-      throw SceneError(file, static_cast<int>(line), static_cast<int>(start - line_start + 1), "",
-                       "a word of " + std::to_string(i - start) + " bytes ('" + shown(text.substr(start, kEchoBytes)) +
-                           "...'): no value in a scene file is longer than " + std::to_string(kMaxWordBytes) +
-                           " bytes");
+      const std::size_t line = 1 + static_cast<std::size_t>(std::count(text.begin(), text.begin() + static_cast<long>(from), '\n'));
+      const std::size_t line_start = from == 0 ? 0 : text.rfind('\n', from - 1) + 1;  // npos + 1 == 0
+      throw SceneError(file, static_cast<int>(line), static_cast<int>(from - line_start + 1), "",
+                       std::to_string(i - from) + " bytes without a line break or any of , [ ] { } ('" +
+                           shown(text.substr(from, kEchoBytes)) + "...'): no value in a scene file is longer than " +
+                           std::to_string(kMaxStretchBytes) + " bytes");
     }
     start = i + 1;
   }
@@ -1016,7 +1018,7 @@ void validateSceneObstacle(const Scene& scene, std::size_t i) {
 Scene parseScene(const std::string& yaml_text, const std::string& display_name) {
   std::map<std::string, SourceLocation> locations;
   Parser p(display_name, locations);
-  refuseLongWords(yaml_text, display_name);
+  refuseLongStretches(yaml_text, display_name);
   std::vector<YAML::Mark> starts;
   Node doc;
   try {
