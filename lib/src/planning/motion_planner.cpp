@@ -116,11 +116,13 @@ MotionPlanner::MotionPlanner(std::shared_ptr<const CollisionChecker> checker, Pl
   si_->setStateValidityChecker(
       std::make_shared<CollisionValidityChecker>(si_, checker_, options_.motion_tolerance_mm));
   step_ = motionStep(checker_->robot(), options_.motion_tolerance_mm);
-  si_->setMotionValidator(std::make_shared<TubeMotionValidator>(si_, step_));
+  si_->setMotionValidator(std::make_shared<TubeMotionValidator>(si_, step_, options_.stop));
   // OMPL's own interpolation checks (e.g. in the path simplifier) use this fraction.
   si_->setStateValidityCheckingResolution(std::min(0.5, step_ / si_->getMaximumExtent()));
   si_->setup();
 }
+
+double MotionPlanner::timeLimitS() const { return std::min(options_.time_limit_s, PlannerOptions::kMaxTimeLimitS); }
 
 bool MotionPlanner::stopRequested() const { return arcik::stopRequested(options_.stop); }
 
@@ -194,9 +196,10 @@ PlanResult MotionPlanner::plan(const Eigen::VectorXd& start, const ob::GoalPtr& 
   ob::PlannerPtr planner = makePlanner(options_.planner, si_);
   planner->setProblemDefinition(pdef);
   planner->setup();
+  const double limit_s = timeLimitS();
   if (auto* region = dynamic_cast<IkGoalRegion*>(goal.get()))
-    region->setDeadline(t0 + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(options_.time_limit_s)));
-  ob::PlannerTerminationCondition ptc = ob::timedPlannerTerminationCondition(options_.time_limit_s);
+    region->setDeadline(t0 + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(limit_s)));
+  ob::PlannerTerminationCondition ptc = ob::timedPlannerTerminationCondition(limit_s);
   // OMPL evaluates a function condition on every check; a relaxed atomic load is cheap.
   const ob::PlannerTerminationCondition stop_ptc([this] { return stopRequested(); });
   if (options_.stop) ptc = ob::plannerOrTerminationCondition(ptc, stop_ptc);
@@ -210,7 +213,7 @@ PlanResult MotionPlanner::plan(const Eigen::VectorXd& start, const ob::GoalPtr& 
     if (options_.simplify && !stopRequested()) {
       og::PathSimplifier simplifier(si_, goal);
       ob::PlannerTerminationCondition simplify_ptc =
-          ob::timedPlannerTerminationCondition(std::max(0.05, 0.25 * options_.time_limit_s));
+          ob::timedPlannerTerminationCondition(std::max(0.05, 0.25 * limit_s));
       if (options_.stop) simplify_ptc = ob::plannerOrTerminationCondition(simplify_ptc, stop_ptc);
       // atLeastOnce = false: a stop request must not wait for a full simplification pass.
       simplifier.simplify(path, simplify_ptc, !options_.stop);
@@ -296,7 +299,7 @@ PlanResult MotionPlanner::planToTarget(const Eigen::VectorXd& start, const IkPro
     SolveOptions o = options_.goal.solve;
     o.seed = options_.goal.seed;
     o.tolerance_mm = options_.goal.tolerance_mm;
-    o.time_limit_ms = 1e3 * std::max(0.05, 0.1 * options_.time_limit_s);  // a diagnosis, not another search
+    o.time_limit_ms = 1e3 * std::max(0.05, 0.1 * timeLimitS());  // a diagnosis, not another search
     const CollisionAwareResult best = solveCollisionAware(*ik, problem, checker_, o, true);
     r.status = PlanStatus::InvalidGoal;
     r.goal_error_mm = best.ik.error_mm;

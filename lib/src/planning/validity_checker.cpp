@@ -5,6 +5,7 @@
 #include <queue>
 
 #include "arcik/errors.hpp"
+#include "arcik/ik/solver.hpp"
 #include "arcik/planning/state_space.hpp"
 
 namespace arcik {
@@ -81,8 +82,9 @@ double CollisionValidityChecker::clearance(const ompl::base::State* state) const
   return clearance(toConfiguration(state, dim_));
 }
 
-TubeMotionValidator::TubeMotionValidator(const ompl::base::SpaceInformationPtr& si, double step_rad)
-    : ompl::base::MotionValidator(si), step_(step_rad) {
+TubeMotionValidator::TubeMotionValidator(const ompl::base::SpaceInformationPtr& si, double step_rad,
+                                         const std::atomic<bool>* stop)
+    : ompl::base::MotionValidator(si), step_(step_rad), stop_(stop) {
   require(std::isfinite(step_rad) && step_rad > 0.0, "step_rad", "must be a finite number > 0");
 }
 
@@ -100,7 +102,7 @@ bool TubeMotionValidator::checkMotion(const ompl::base::State* s1, const ompl::b
     q.pop();
     const int mid = (lo + hi) / 2;
     si_->getStateSpace()->interpolate(s1, s2, static_cast<double>(mid) / n, test);
-    if (!si_->isValid(test)) ok = false;
+    if (stopRequested(stop_) || !si_->isValid(test)) ok = false;
     if (lo < mid) q.emplace(lo, mid - 1);
     if (mid < hi) q.emplace(mid + 1, hi);
   }
@@ -117,7 +119,7 @@ bool TubeMotionValidator::checkMotion(const ompl::base::State* s1, const ompl::b
   int j = 1;
   for (; j <= n; ++j) {
     si_->getStateSpace()->interpolate(s1, s2, static_cast<double>(j) / n, test);
-    if (!si_->isValid(test)) {
+    if (stopRequested(stop_) || !si_->isValid(test)) {
       ok = false;
       break;
     }

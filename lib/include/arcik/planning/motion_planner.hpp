@@ -26,7 +26,10 @@ namespace arcik {
 // Thread safety: a value type; distinct objects may be used concurrently, one object not.
 struct PlannerOptions {
   std::string planner = "rrtconnect";  // any name of plannerNames() (planner_factory.hpp)
-  double time_limit_s = 5.0;           // per planning query, goal sampling included
+  // Per planning query, goal sampling included; > 0. Above kMaxTimeLimitS (about 31.7 years)
+  // means no limit: such values are planned with kMaxTimeLimitS (OMPL's clock overflows past).
+  double time_limit_s = 5.0;
+  static constexpr double kMaxTimeLimitS = 1e9;
   // Stop at the first exact solution (then simplify it). Off: asymptotically optimal planners
   // (rrtstar, bitstar, prm, ...) use the whole time limit to improve their path.
   bool stop_at_first_solution = true;
@@ -116,6 +119,7 @@ class MotionPlanner {
   const PlannerOptions& options() const { return options_; }
   double motionStepRad() const { return step_; }
   bool stopRequested() const;              // options().stop is set and true
+  double timeLimitS() const;               // options().time_limit_s, at most kMaxTimeLimitS
 
   // Whether q is valid for planning (in bounds, clearance > motion tolerance).
   bool isValid(const Eigen::VectorXd& q) const;

@@ -16,6 +16,7 @@
 // Thread safety: both classes may be called from several planner threads at once; per-thread
 // collision buffers come from an internal pool.
 
+#include <atomic>
 #include <memory>
 #include <mutex>
 #include <ompl/base/MotionValidator.h>
@@ -82,10 +83,14 @@ class CollisionValidityChecker : public ompl::base::StateValidityChecker {
 
 // Checks straight joint-space motions at a fixed step (motionStep), bisection order as OMPL's
 // DiscreteMotionValidator, without its unsynchronised counters (so it is safe across threads).
+// A motion holds ceil(distance / step) states, millions for a long robot: when the stop flag
+// `stop` (not owned; nullptr = never) is set, a check ends at the next state and calls the
+// motion invalid (it was not checked).
 // Thread safety: thread-safe (no counters; per-call states from the space information).
 class TubeMotionValidator : public ompl::base::MotionValidator {
  public:
-  TubeMotionValidator(const ompl::base::SpaceInformationPtr& si, double step_rad);
+  TubeMotionValidator(const ompl::base::SpaceInformationPtr& si, double step_rad,
+                      const std::atomic<bool>* stop = nullptr);
   bool checkMotion(const ompl::base::State* s1, const ompl::base::State* s2) const override;
   bool checkMotion(const ompl::base::State* s1, const ompl::base::State* s2,
                    std::pair<ompl::base::State*, double>& last_valid) const override;
@@ -93,6 +98,7 @@ class TubeMotionValidator : public ompl::base::MotionValidator {
 
  private:
   double step_;
+  const std::atomic<bool>* stop_;
 };
 
 }  // namespace arcik

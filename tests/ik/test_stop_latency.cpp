@@ -1,0 +1,257 @@
+// Stop requests, time limits and the evaluation count on robots of many sections, where one
+// evaluation with the collision penalty costs milliseconds (docs/errors.md E20-E22).
+#include <atomic>
+#include <catch2/catch.hpp>
+#include <cfloat>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <memory>
+#include <thread>
+
+#include "arcik/collision/collision_penalty.hpp"
+#include "arcik/ik/solver_factory.hpp"
+#include "arcik/model/presets.hpp"
+#include "arcik/planning/motion_planner.hpp"
+
+using namespace arcik;
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double msSince(Clock::time_point t0) { return std::chrono::duration<double, std::milli>(Clock::now() - t0).count(); }
+
+// n sections of 3 mm (bending and bending-plane angles free), two spheres beside the tube, the
+// target out of reach so that no solver converges first.
+struct LongRobot {
+  int sections;
+  int capsules_per_section;
+  bool self_collision;
+};
+
+IkProblem longProblem(const LongRobot& spec) {
+  std::vector<Section> secs(static_cast<std::size_t>(spec.sections));
+  for (auto& s : secs) {
+    s.length = 3.0;
+    s.radius = 0.5;
+    s.theta_min = -0.5;
+    s.theta_max = 0.5;
+    s.phi_free = true;
+  }
+  Robot robot(secs, "long");
+  const double l = robot.totalLength();
+  const auto world = std::make_shared<CollisionWorld>(std::vector<Obstacle>{
+      Obstacle::sphere(Eigen::Vector3d(20, 0, 0.5 * l), 10), Obstacle::sphere(Eigen::Vector3d(-20, 0, 0.3 * l), 10)});
+  CollisionOptions co;
+  co.capsules_per_section = spec.capsules_per_section;
+  co.self_collision = spec.self_collision;
+  IkProblem p(robot, Eigen::Vector3d(2 * l, 0, 0));
+  p.addTerm(std::make_shared<CollisionPenalty>(std::make_shared<CollisionChecker>(robot, world, co)));
+  return p;
+}
+
+// One evaluation: about 3 ms (100 sections, 314,821 self pairs), 3 ms (400 sections), 0.5 ms
+// (1000 sections, 2000 variables) on the development machine.
+const LongRobot kLongRobots[] = {{100, 8, true}, {400, 2, true}, {1000, 2, false}};
+
+// Counts every evaluation of its residual (thread-safe: an atomic counter).
+class CountingTerm final : public ResidualTerm {
+ public:
+  explicit CountingTerm(std::atomic<long long>* calls) : calls_(calls) {}
+  std::string name() const override { return "counting"; }
+  int size() const override { return 1; }
+  void residuals(const Eigen::VectorXd& q, const Eigen::Vector3d&, TermScratch*, Eigen::Ref<Eigen::VectorXd> out) const override {
+    ++*calls_;
+    out[0] = 0.1 * q[0];
+  }
+
+ private:
+  std::atomic<long long>* calls_;
+};
+
+}  // namespace
+
+TEST_CASE("E20 long robots with the collision penalty stop within 2x the time limit + 50 ms", "[stop][solver]") {
+  for (const auto& spec : kLongRobots) {
+    const IkProblem problem = longProblem(spec);
+    for (const auto& name : solverNames()) {
+      DYNAMIC_SECTION(spec.sections << " sections, " << name) {
+        SolveOptions o;
+        o.iterations = 1000000;
+        o.tolerance_mm = 0.0;
+        o.time_limit_ms = 100.0;
+        const auto t0 = Clock::now();
+        const SolveResult r = makeSolver(name)->solve(problem, o);
+        const double ms = msSince(t0);
+        INFO(r.report());
+        CHECK(r.status == SolveStatus::TimeLimit);
+        CHECK(ms <= 2 * o.time_limit_ms + 50.0);
+        CHECK(r.evaluations > 0);
+        CHECK(problem.robot().withinBounds(r.theta));
+      }
+    }
+  }
+}
+
+TEST_CASE("E20 a stop flag set from another thread is honoured within 50 ms on long robots", "[stop][solver][threads]") {
+  for (const auto& spec : kLongRobots) {
+    const IkProblem problem = longProblem(spec);
+    for (const auto& name : solverNames()) {
+      DYNAMIC_SECTION(spec.sections << " sections, " << name) {
+        std::atomic<bool> stop{false};
+        SolveOptions o;
+        o.iterations = 1000000;
+        o.tolerance_mm = 0.0;
+        o.stop = &stop;
+        Clock::time_point set_at;
+        std::thread setter([&] {
+          std::this_thread::sleep_for(std::chrono::milliseconds(40));
+          set_at = Clock::now();
+          stop = true;
+        });
+        const SolveResult r = makeSolver(name)->solve(problem, o);
+        const auto returned = Clock::now();
+        setter.join();
+        INFO(r.report());
+        CHECK(r.status == SolveStatus::Cancelled);
+        CHECK(std::chrono::duration<double, std::milli>(returned - set_at).count() <= 50.0);
+      }
+    }
+  }
+}
+
+TEST_CASE("E21 evaluations are the real evaluations of the terms; the cap is never exceeded", "[stop][solver]") {
+  std::atomic<long long> calls{0};
+  IkProblem problem(dcmSCdcr(), Eigen::Vector3d(60, 60, 270));
+  problem.addTerm(std::make_shared<CountingTerm>(&calls));
+  for (const auto& name : solverNames()) {
+    DYNAMIC_SECTION(name) {
+      const auto solver = makeSolver(name);
+      SolveOptions o;
+      o.iterations = 30;
+      o.tolerance_mm = 0.0;  // no convergence check re-evaluates the terms at a new best
+      calls = 0;
+      SolveResult r = solver->solve(problem, o);
+      INFO(r.report());
+      // Every counted evaluation called the term once, and so did the report of the best.
+      CHECK(calls == r.evaluations + 1);
+      CHECK(r.evaluations > o.iterations);
+
+      for (const long long cap : {1LL, 7LL, 97LL, 1000LL}) {
+        o.max_evaluations = cap;
+        calls = 0;
+        r = solver->solve(problem, o);
+        INFO("cap " << cap << ": " << r.report());
+        CHECK(calls == r.evaluations + 1);
+        CHECK(r.evaluations <= cap);
+        if (r.status == SolveStatus::BudgetExhausted && r.message.find("evaluation cap") != std::string::npos)
+          CHECK(r.evaluations == cap);
+      }
+    }
+  }
+  // LM's difference Jacobian: 1 + n evaluations for one step (n = 4 variables here), each counted.
+  const auto lm = makeSolver("lm");
+  SolveOptions o;
+  o.iterations = 1;
+  o.tolerance_mm = 0.0;
+  calls = 0;
+  const SolveResult r = lm->solve(problem, o);
+  CHECK(calls == r.evaluations + 1);
+  CHECK(r.evaluations % (1 + problem.robot().numVariables()) == 1);  // the start, then whole Jacobians
+}
+
+TEST_CASE("E22 time limits at the extremes mean what they say", "[stop][solver][planning]") {
+  const IkProblem problem(dcmSCdcr(), Eigen::Vector3d(300, 0, 300));  // out of reach
+  SECTION("solvers: huge limits are no limit, the smallest positive stops at once") {
+    for (const auto& name : solverNames()) {
+      DYNAMIC_SECTION(name) {
+        const auto solver = makeSolver(name);
+        SolveOptions o;
+        o.iterations = 5;
+        o.tolerance_mm = 0.0;
+        for (const double huge : {1e18, 1e308, DBL_MAX}) {
+          o.time_limit_ms = huge;
+          const SolveResult r = solver->solve(problem, o);
+          INFO(huge << ": " << r.report());
+          CHECK(r.status == SolveStatus::BudgetExhausted);
+          CHECK(r.iterations == 5);
+        }
+        for (const double tiny : {std::numeric_limits<double>::denorm_min(), DBL_MIN, 1e-300}) {
+          o.iterations = 1000000;
+          o.time_limit_ms = tiny;
+          const auto t0 = Clock::now();
+          const SolveResult r = solver->solve(problem, o);
+          INFO(tiny << ": " << r.report());
+          CHECK(r.status == SolveStatus::TimeLimit);
+          CHECK(msSince(t0) < 50.0);
+          CHECK(problem.robot().withinBounds(r.theta));
+        }
+      }
+    }
+  }
+  SECTION("planner: huge limits plan to the goal, the smallest positive times out at once") {
+    const auto checker = std::make_shared<CollisionChecker>(
+        dcmSCdcr(5.0), std::make_shared<CollisionWorld>(std::vector<Obstacle>{Obstacle::sphere({30, 0, 180}, 20)}));
+    const auto ik = std::shared_ptr<const Solver>(makeSolver("pso_lm"));
+    IkProblem target(checker->robot(), Eigen::Vector3d(40, 100, 180));
+    target.addTerm(std::make_shared<CollisionPenalty>(checker));
+    for (const double huge : {1e18, 1e308, DBL_MAX}) {
+      PlannerOptions po;
+      po.time_limit_s = huge;
+      const MotionPlanner mp(checker, po);
+      CHECK(mp.timeLimitS() == PlannerOptions::kMaxTimeLimitS);
+      const PlanResult r = mp.planToTarget(checker->robot().straightConfiguration(), target, ik);
+      INFO(huge << ": " << r.message);
+      CHECK(r.status == PlanStatus::Exact);
+      // An unreachable goal: the diagnosis solve after the failed sampling takes a finite limit.
+      po.goal.max_attempts = 2;
+      const MotionPlanner few(checker, po);
+      IkProblem inside(checker->robot(), Eigen::Vector3d(30, 0, 180));
+      inside.addTerm(std::make_shared<CollisionPenalty>(checker));
+      CHECK(few.planToTarget(checker->robot().straightConfiguration(), inside, ik).status == PlanStatus::InvalidGoal);
+    }
+    for (const double tiny : {std::numeric_limits<double>::denorm_min(), DBL_MIN}) {
+      PlannerOptions po;
+      po.time_limit_s = tiny;
+      const MotionPlanner mp(checker, po);
+      const PlanResult r = mp.planToTarget(checker->robot().straightConfiguration(), target, ik);
+      INFO(tiny << ": " << r.message);
+      CHECK(r.status != PlanStatus::Exact);
+      CHECK(r.planning_time_s < 0.5);
+    }
+  }
+}
+
+TEST_CASE("E20 a stop request ends motion checks and planning of a long robot promptly", "[stop][planning][threads]") {
+  const IkProblem problem = longProblem({100, 8, true});
+  const auto& term = static_cast<const CollisionPenalty&>(*problem.terms().front());
+  std::atomic<bool> stop{false};
+  PlannerOptions po;
+  po.stop = &stop;
+  po.time_limit_s = 60.0;
+  const MotionPlanner mp(std::make_shared<CollisionChecker>(term.checker()), po);
+  // A straight motion of thousands of states (the motion step of a 300 mm, 200-variable tube).
+  const Eigen::VectorXd a = Eigen::VectorXd::Zero(problem.robot().numVariables());
+  Eigen::VectorXd b = a;
+  b[1] = 3.0;  // the first section's bending plane turns, the tube stays straight
+  REQUIRE(std::ceil((b - a).norm() / mp.motionStepRad()) > 1000);
+  stop = true;
+  auto t0 = Clock::now();
+  CHECK_FALSE(mp.checkMotion(a, b));  // not checked: not called valid
+  CHECK(msSince(t0) < 50.0);
+
+  // Planning (goal sampling by IK, then RRT-Connect) stopped from another thread.
+  stop = false;
+  Clock::time_point set_at;
+  std::thread setter([&] {
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    set_at = Clock::now();
+    stop = true;
+  });
+  const PlanResult r = mp.planToTarget(a, problem, std::shared_ptr<const Solver>(makeSolver("pso_lm")));
+  const auto returned = Clock::now();
+  setter.join();
+  INFO(r.message);
+  CHECK(r.interrupted);
+  CHECK(std::chrono::duration<double, std::milli>(returned - set_at).count() <= 50.0);
+}
