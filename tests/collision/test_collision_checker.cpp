@@ -21,6 +21,18 @@ Robot coplanarRobot(double radius) {
 
 std::shared_ptr<const CollisionWorld> emptyWorld() { return std::make_shared<CollisionWorld>(); }
 
+// Brute force over every pair the exclusion rule accepts: brute[i] = min(brute[i], d(i, j)).
+void addSelfPairs(const CollisionChecker& checker, const std::vector<Capsule>& caps, std::vector<double>& brute) {
+  for (int i = 0; i < checker.numCapsules(); ++i)
+    for (int j = i + 1; j < checker.numCapsules(); ++j) {
+      if (!checker.selfPairChecked(i, j)) continue;
+      const auto a = static_cast<std::size_t>(i), b = static_cast<std::size_t>(j);
+      const double x = CollisionChecker::capsuleDistance(caps[a], caps[b]).distance;
+      brute[a] = std::min(brute[a], x);
+      brute[b] = std::min(brute[b], x);
+    }
+}
+
 }  // namespace
 
 TEST_CASE("checker clearance matches brute force from dense backbone points to spheres", "[collision]") {
@@ -106,11 +118,20 @@ TEST_CASE("self-collision: folded robots collide, straight and gentle bends do n
   // The rule itself: neighbours within 2 (r_i + r_j) of arc length are not paired.
   CollisionOptions opt;
   const CollisionChecker c(coplanarRobot(5.0), emptyWorld(), opt);
-  for (const auto& [i, j] : c.selfPairs()) CHECK((j - i - 1) * 90.0 / 8 >= 20.0 - 1e-9);
-  CHECK(!c.selfPairs().empty());
+  std::int64_t pairs = 0;
+  for (int i = 0; i < c.numCapsules(); ++i)
+    for (int j = 0; j < c.numCapsules(); ++j) {
+      // The rule of the header: j > i + 1 and an arc gap (j - i - 1) l/n of at least 2 (r + r).
+      const bool rule = j > i + 1 && (j - i - 1) * 90.0 / 8 >= 20.0 - 1e-9;
+      CHECK(c.selfPairChecked(i, j) == (rule || (i > j + 1 && (i - j - 1) * 90.0 / 8 >= 20.0 - 1e-9)));
+      pairs += rule;
+    }
+  CHECK(pairs > 0);
+  CHECK(c.numSelfPairs() == pairs);
   opt.self_collision = false;
   const CollisionChecker off(coplanarRobot(5.0), emptyWorld(), opt);
-  CHECK(off.selfPairs().empty());
+  CHECK(off.numSelfPairs() == 0);
+  CHECK(!off.selfPairChecked(0, 20));
   auto s = off.makeScratch();
   CHECK(!off.inCollision(Eigen::VectorXd::Constant(4, 2.0), s));
   CHECK(off.clearance(Eigen::VectorXd::Constant(4, 2.0), s) == kInfinity);
@@ -133,11 +154,7 @@ TEST_CASE("per-capsule clearances match brute force and the minimum", "[collisio
     std::vector<double> brute(caps.size(), kInfinity);
     for (std::size_t i = 0; i < caps.size(); ++i)
       for (int o = 0; o < world->size(); ++o) brute[i] = std::min(brute[i], world->distance(caps[i], o).distance);
-    for (const auto& [i, j] : checker.selfPairs()) {
-      const double x = CollisionChecker::capsuleDistance(caps[static_cast<std::size_t>(i)], caps[static_cast<std::size_t>(j)]).distance;
-      brute[static_cast<std::size_t>(i)] = std::min(brute[static_cast<std::size_t>(i)], x);
-      brute[static_cast<std::size_t>(j)] = std::min(brute[static_cast<std::size_t>(j)], x);
-    }
+    addSelfPairs(checker, caps, brute);
     double min_brute = kInfinity;
     for (std::size_t i = 0; i < caps.size(); ++i) {
       CHECK(d[i] == (brute[i] < cutoff ? brute[i] : kInfinity));
@@ -175,12 +192,7 @@ TEST_CASE("per-section broad phase of the clearances equals brute force", "[coll
           CHECK(world->signedDistance(caps[i], o) == x);
           brute[i] = std::min(brute[i], x);
         }
-      for (const auto& [i, j] : checker.selfPairs()) {
-        const double x =
-            CollisionChecker::capsuleDistance(caps[static_cast<std::size_t>(i)], caps[static_cast<std::size_t>(j)]).distance;
-        brute[static_cast<std::size_t>(i)] = std::min(brute[static_cast<std::size_t>(i)], x);
-        brute[static_cast<std::size_t>(j)] = std::min(brute[static_cast<std::size_t>(j)], x);
-      }
+      addSelfPairs(checker, caps, brute);
       for (double cutoff : {-1.0, 0.0, 2.0, 30.0}) {
         checker.capsuleClearances(q, s, cutoff, d);
         REQUIRE(d.size() == caps.size());

@@ -1,5 +1,8 @@
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <fcl/geometry/shape/capsule.h>
+#include <fcl/geometry/shape/sphere.h>
+#include <fcl/narrowphase/distance.h>
 
 #include "arcik/collision/collision_options.hpp"
 #include "arcik/collision/collision_world.hpp"
@@ -32,6 +35,32 @@ double pointBoxSigned(const Eigen::Vector3d& p, const Eigen::Vector3d& h) {
 double pointCylinderSigned(const Eigen::Vector3d& p, double r, double hl) {
   const Eigen::Vector2d q(std::hypot(p.x(), p.y()) - r, std::abs(p.z()) - hl);
   return q.cwiseMax(0.0).norm() + std::min(q.maxCoeff(), 0.0);
+}
+
+// FCL's signed distance (libccd GJK/EPA) between a robot capsule and a sphere or capsule
+// obstacle: an independent cross-check of the closed forms. Only for pairs at least 1e-3 mm
+// from touching: libccd's GJK aborts the process on touching pairs (docs/collision.md), which
+// is why the library never calls it. A zero-length robot capsule goes to FCL as a sphere.
+PairDistance fclDistance(const Capsule& c, const Obstacle& o) {
+  const Eigen::Vector3d d = c.b - c.a;
+  fcl::Transform3d tf = fcl::Transform3d::Identity();
+  if (d.norm() > 0.0) tf.linear() = Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), d).toRotationMatrix();
+  tf.translation() = 0.5 * (c.a + c.b);
+  const fcl::Capsuled capsule(c.radius, d.norm());
+  const fcl::Sphered ball(c.radius);
+  const fcl::CollisionGeometryd* robot = d.norm() > 0.0 ? static_cast<const fcl::CollisionGeometryd*>(&capsule) : &ball;
+  std::shared_ptr<fcl::CollisionGeometryd> other;
+  if (o.type == ShapeType::Sphere) other = std::make_shared<fcl::Sphered>(o.radius);
+  if (o.type == ShapeType::Capsule) other = std::make_shared<fcl::Capsuled>(o.radius, o.length);
+  REQUIRE(other);
+  fcl::DistanceRequestd request(true, true);  // nearest points, signed distance (GJK / EPA)
+  fcl::DistanceResultd result;
+  fcl::distance(robot, tf, other.get(), fcl::Transform3d(o.pose.matrix()), request, result);
+  PairDistance out;
+  out.distance = result.min_distance;
+  out.on_robot = result.nearest_points[0];
+  out.on_other = result.nearest_points[1];
+  return out;
 }
 
 }  // namespace
@@ -110,7 +139,7 @@ TEST_CASE("closed-form and FCL distances match analytic sphere and capsule dista
       // exact contact: there libccd's GJK aborts the process (a failed assertion, see
       // docs/collision.md), which is why arcik does not use it for primitives.
       if (std::abs(expected[i]) < 1e-3) continue;
-      const PairDistance fcl = w.distanceFcl(cap, i);
+      const PairDistance fcl = fclDistance(cap, w.obstacles()[static_cast<std::size_t>(i)]);
       CHECK(fcl.distance == Approx(expected[i]).margin(expected[i] > 0 ? 1e-6 : 1e-3));
       if (expected[i] > 0) {
         CHECK((fast.on_robot - fast.on_other).norm() == Approx(expected[i]).margin(1e-9));
@@ -121,7 +150,7 @@ TEST_CASE("closed-form and FCL distances match analytic sphere and capsule dista
     }
     CHECK(w.distance(ball, 0).distance == Approx(sphere_sphere).margin(1e-12));
     if (std::abs(sphere_sphere) > 1e-3)
-      CHECK(w.distanceFcl(ball, 0).distance == Approx(sphere_sphere).margin(sphere_sphere > 0 ? 1e-6 : 1e-3));
+      CHECK(fclDistance(ball, w.obstacles()[0]).distance == Approx(sphere_sphere).margin(sphere_sphere > 0 ? 1e-6 : 1e-3));
   }
 }
 

@@ -58,6 +58,25 @@ TEST_CASE("fuzz regressions and seeds: STL reader", "[fuzz][mesh]") {
   CHECK(n >= 5);
 }
 
+TEST_CASE("fuzz regressions and seeds: capsule-mesh distances", "[fuzz][mesh]") {
+  // Plates with a vertex on a capsule end (the base, the straight first section's end, the
+  // tip), triangles degenerate or collinear with the axis, an STL plate at the base.
+  const fs::path src(ARCIK_SOURCE_DIR);
+  int n = 0;
+  for (const auto& dir : {src / "fuzz/regressions/mesh", src / "fuzz/seeds/mesh"})
+    for (const auto& f : filesIn(dir)) {
+      INFO(f.string());
+      CHECK_NOTHROW(arcik::fuzz::checkMesh(bytesOf(f)));
+      ++n;
+    }
+  CHECK(n >= 5);
+  // Every STL seed through the STL mode of the harness, too.
+  for (const auto& f : filesIn(src / "fuzz/seeds/stl")) {
+    INFO(f.string());
+    CHECK_NOTHROW(arcik::fuzz::checkMesh(std::string(1, '\x1f') + bytesOf(f)));
+  }
+}
+
 // Found by fuzz_scene in its first minute: yaml-cpp 0.7's LoadAll loops forever (allocating)
 // on a ',' outside a flow collection. parseScene must answer with a syntax error at the comma.
 TEST_CASE("a stray ',' is a YAML syntax error, not a hang", "[fuzz][scene]") {

@@ -1,15 +1,12 @@
 #include "arcik/collision/collision_world.hpp"
 
 #include <fcl/geometry/bvh/BVH_model.h>
-#include <fcl/geometry/shape/box.h>
-#include <fcl/geometry/shape/capsule.h>
-#include <fcl/geometry/shape/cylinder.h>
-#include <fcl/geometry/shape/sphere.h>
 #include <fcl/math/bv/OBBRSS.h>
-#include <fcl/narrowphase/distance.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <limits>
 #include <string>
 
 #include "arcik/errors.hpp"
@@ -17,16 +14,27 @@
 
 namespace arcik {
 
+namespace {
+
+using Mesh = fcl::BVHModel<fcl::OBBRSSd>;
+
+// A mesh obstacle: FCL's BVH over its triangles (mesh frame) and the triangles' corners by
+// FCL's primitive id, for our own exact leaf distances.
+struct MeshGeometry {
+  std::unique_ptr<Mesh> bvh;
+  std::vector<std::array<Eigen::Vector3d, 3>> triangles;
+};
+
+}  // namespace
+
 struct CollisionWorld::Impl {
-  std::vector<std::shared_ptr<fcl::CollisionGeometryd>> geometry;  // read-only after construction
-  std::vector<fcl::Transform3d> pose;
+  std::vector<std::unique_ptr<const MeshGeometry>> mesh;  // null for primitives; read-only
+  std::vector<Eigen::Isometry3d> inverse_pose;
   // Capsule and cylinder axes as world segments (closed-form narrow phase and bounds).
   std::vector<Eigen::Vector3d> p0, p1;
 };
 
 namespace {
-
-using Mesh = fcl::BVHModel<fcl::OBBRSSd>;
 
 void axisEnds(const Obstacle& o, Eigen::Vector3d& p0, Eigen::Vector3d& p1) {
   const Eigen::Vector3d half = 0.5 * o.length * o.pose.linear().col(2);
@@ -67,41 +75,110 @@ Aabb obstacleBounds(const Obstacle& o) {
   return Aabb();
 }
 
-std::shared_ptr<fcl::CollisionGeometryd> makeGeometry(const Obstacle& o) {
-  switch (o.type) {
-    case ShapeType::Sphere: return std::make_shared<fcl::Sphered>(o.radius);
-    case ShapeType::Box: return std::make_shared<fcl::Boxd>(o.size);
-    case ShapeType::Cylinder: return std::make_shared<fcl::Cylinderd>(o.radius, o.length);
-    case ShapeType::Capsule: return std::make_shared<fcl::Capsuled>(o.radius, o.length);
-    case ShapeType::Mesh: {
-      auto m = std::make_shared<Mesh>();
-      std::vector<fcl::Triangle> tris;
-      tris.reserve(o.mesh->triangles.size());
-      for (const auto& t : o.mesh->triangles)
-        tris.emplace_back(static_cast<std::size_t>(t[0]), static_cast<std::size_t>(t[1]), static_cast<std::size_t>(t[2]));
-      if (m->beginModel() != fcl::BVH_OK || m->addSubModel(o.mesh->vertices, tris) != fcl::BVH_OK ||
-          m->endModel() != fcl::BVH_OK)
-        throw Error("mesh obstacle '" + o.name + "': FCL could not build its BVH");
-      m->computeLocalAABB();
-      return m;
-    }
+std::unique_ptr<const MeshGeometry> makeMesh(const Obstacle& o) {
+  auto m = std::make_unique<MeshGeometry>();
+  m->bvh = std::make_unique<Mesh>();
+  std::vector<fcl::Triangle> tris;
+  tris.reserve(o.mesh->triangles.size());
+  m->triangles.reserve(o.mesh->triangles.size());
+  for (const auto& t : o.mesh->triangles) {
+    tris.emplace_back(static_cast<std::size_t>(t[0]), static_cast<std::size_t>(t[1]), static_cast<std::size_t>(t[2]));
+    m->triangles.push_back({o.mesh->vertices[static_cast<std::size_t>(t[0])],
+                            o.mesh->vertices[static_cast<std::size_t>(t[1])],
+                            o.mesh->vertices[static_cast<std::size_t>(t[2])]});
   }
-  return nullptr;
+  if (m->bvh->beginModel() != fcl::BVH_OK || m->bvh->addSubModel(o.mesh->vertices, tris) != fcl::BVH_OK ||
+      m->bvh->endModel() != fcl::BVH_OK || m->bvh->getNumBVs() < 1)
+    throw Error("mesh obstacle '" + o.name + "': FCL could not build its BVH");
+  return m;
 }
 
-// A robot capsule as an FCL shape and pose: FCL capsules are centred with their axis along z.
-struct FclCapsule {
-  fcl::Capsuled shape;
-  fcl::Transform3d tf;
-  explicit FclCapsule(const Capsule& c) : shape(c.radius, (c.b - c.a).norm()), tf(fcl::Transform3d::Identity()) {
-    const Eigen::Vector3d d = c.b - c.a;
-    if (d.squaredNorm() > 0.0) tf.linear() = Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), d).toRotationMatrix();
-    tf.translation() = 0.5 * (c.a + c.b);
+// A lower bound of the squared distance from segment [a, b] to anything inside the oriented
+// box: the gap between the box and the segment's bounding box in the box's frame, shrunk by a
+// relative 1e-9 so that the rounding of FCL's fit and of this transform can never prune a
+// triangle that is nearer. Not finite (a degenerate fit): 0, i.e. never pruned.
+inline double obbLowerBound2(const fcl::OBBd& box, const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
+  const Eigen::Vector3d pa = box.axis.transpose() * (a - box.To), pb = box.axis.transpose() * (b - box.To);
+  const Eigen::Vector3d lo = pa.cwiseMin(pb), hi = pa.cwiseMax(pb);
+  const double slack = 1e-9 * (1.0 + box.extent.maxCoeff() + lo.cwiseAbs().cwiseMax(hi.cwiseAbs()).maxCoeff());
+  const Eigen::Vector3d gap = ((lo - box.extent).cwiseMax(-box.extent - hi).array() - slack).cwiseMax(0.0);
+  const double g2 = gap.squaredNorm();
+  return g2 >= 0.0 && g2 < kInfinity ? g2 : 0.0;
+}
+
+// A stack that lives on the call stack up to N entries and spills to the heap beyond (FCL's
+// BVH has no depth bound for adversarial meshes).
+template <class T, int N>
+class SmallStack {
+ public:
+  bool empty() const { return size_ == 0; }
+  void push(const T& x) {
+    if (size_ < N)
+      fixed_[static_cast<std::size_t>(size_)] = x;
+    else
+      spill_.push_back(x);
+    ++size_;
   }
+  T pop() {
+    --size_;
+    if (size_ < N) return fixed_[static_cast<std::size_t>(size_)];
+    const T x = spill_.back();
+    spill_.pop_back();
+    return x;
+  }
+
+ private:
+  std::array<T, N> fixed_;
+  std::vector<T> spill_;
+  int size_ = 0;
 };
 
-[[noreturn]] void rethrowFcl(const std::exception& e, const Obstacle& o) {
-  throw Error(std::string("FCL failed against ") + toString(o.type) + " obstacle '" + o.name + "': " + e.what());
+// The squared distance from segment [a, b] to the mesh (mesh frame) and the closest points:
+// branch and bound over FCL's BVH, nearer child first, a node pruned when its OBB's lower
+// bound is not below the best so far; leaves by the exact segment-triangle distance. Only
+// squared distances below `limit2` are searched for (kInfinity is returned when there is none);
+// the search stops early once the distance is <= `stop` (0: only an exact hit stops it). The
+// same minimum as every triangle in turn (a pruned node holds nothing nearer).
+double meshAxisDistance2(const MeshGeometry& m, const Eigen::Vector3d& a, const Eigen::Vector3d& b, double limit2,
+                         double stop, Eigen::Vector3d& on_axis, Eigen::Vector3d& on_mesh) {
+  const Mesh& bvh = *m.bvh;
+  double best = limit2;
+  bool found = false;
+  struct Entry {
+    int node;
+    double bound;
+  };
+  SmallStack<Entry, 64> stack;
+  stack.push({0, obbLowerBound2(bvh.getBV(0).bv.obb, a, b)});
+  while (!stack.empty()) {
+    const Entry e = stack.pop();
+    if (e.bound >= best) continue;
+    const fcl::BVNode<fcl::OBBRSSd>& node = bvh.getBV(e.node);
+    if (node.isLeaf()) {
+      const auto& t = m.triangles[static_cast<std::size_t>(node.primitiveId())];
+      Eigen::Vector3d s, u;
+      const double d2 = detail::closestSegmentTriangle(a, b, t[0], t[1], t[2], s, u);
+      if (d2 < best) {
+        best = d2;
+        found = true;
+        on_axis = s;
+        on_mesh = u;
+        if (std::sqrt(best) <= stop) break;
+      }
+      continue;
+    }
+    const int l = node.leftChild(), r = node.rightChild();
+    const double dl = obbLowerBound2(bvh.getBV(l).bv.obb, a, b), dr = obbLowerBound2(bvh.getBV(r).bv.obb, a, b);
+    // The farther child first, so the nearer one is searched first and tightens the bound.
+    if (dl <= dr) {
+      if (dr < best) stack.push({r, dr});
+      if (dl < best) stack.push({l, dl});
+    } else {
+      if (dl < best) stack.push({l, dl});
+      if (dr < best) stack.push({r, dr});
+    }
+  }
+  return found ? best : kInfinity;
 }
 
 }  // namespace
@@ -122,8 +199,8 @@ CollisionWorld::CollisionWorld(std::vector<Obstacle> obstacles) : obstacles_(std
       throw ParameterError(e.field(), where + " (" + msg + ")");
     }
     if (o.name.empty()) o.name = where;
-    impl->geometry.push_back(makeGeometry(o));
-    impl->pose.push_back(o.pose);
+    impl->mesh.push_back(o.type == ShapeType::Mesh ? makeMesh(o) : nullptr);
+    impl->inverse_pose.push_back(o.pose.inverse());
     Eigen::Vector3d p0 = o.pose.translation(), p1 = p0;
     if (o.type == ShapeType::Capsule || o.type == ShapeType::Cylinder) axisEnds(o, p0, p1);
     impl->p0.push_back(p0);
@@ -136,53 +213,39 @@ CollisionWorld::CollisionWorld(std::vector<Obstacle> obstacles) : obstacles_(std
 
 CollisionWorld::~CollisionWorld() = default;
 
-PairDistance CollisionWorld::distanceFcl(const Capsule& c, int i) const {
-  const auto k = static_cast<std::size_t>(i);
-  const Obstacle& o = obstacles_[k];
-  const FclCapsule cap(c);
-  // libccd's GJK aborts (a failed assertion in Debian's libfcl) on a zero-length capsule
-  // touching a sphere: give FCL a sphere then.
-  const fcl::Sphered ball(c.radius);
-  const bool point = (c.b - c.a).squaredNorm() == 0.0;
-  const fcl::CollisionGeometryd* robot = point ? static_cast<const fcl::CollisionGeometryd*>(&ball) : &cap.shape;
+namespace {
+
+// Capsule vs mesh: the distance from the capsule's axis (a segment) to the triangles minus the
+// radius, computed in the mesh's frame. Exact when separated; when penetrating, R - (axis
+// distance) across the surface, continuous, reaching -R once the axis touches or crosses a
+// triangle (docs/collision.md). Exact when below `bound`, else kInfinity; `stop` as in
+// meshAxisDistance2.
+PairDistance meshDistance(const MeshGeometry& m, const Eigen::Isometry3d& pose, const Eigen::Isometry3d& inverse,
+                          const Capsule& c, double bound, double stop) {
   PairDistance out;
-  try {
-    if (o.type != ShapeType::Mesh) {
-      fcl::DistanceRequestd request(true, true);  // nearest points, signed distance (GJK / EPA)
-      fcl::DistanceResultd result;
-      fcl::distance(robot, cap.tf, impl_->geometry[k].get(), impl_->pose[k], request, result);
-      out.distance = result.min_distance;
-      out.on_robot = result.nearest_points[0];
-      out.on_other = result.nearest_points[1];
-      return out;
-    }
-    // Meshes: the distance from the capsule's axis (a capsule of radius 0) to the triangles,
-    // minus the radius. Exact when separated; when penetrating, the depth R - d_axis across the
-    // surface, continuous and growing until the axis reaches the surface (then -R). FCL's own
-    // options are worse: its BVH distance is unsigned (0, -1 or garbage when penetrating,
-    // depending on the shape) and its contacts' MPR depths are not monotone (docs/collision.md).
-    // FCL 0.7 reports mesh-shape nearest points partly in the mesh's frame (oriented BVs):
-    // query in the mesh's frame, where that frame is the world, and map back. BVH-shape pairs
-    // take the BVH first.
-    const fcl::Capsuled axis(0.0, std::max((c.b - c.a).norm(), 1e-9));  // never a bare point (see above)
-    const fcl::Transform3d local = impl_->pose[k].inverse() * cap.tf;
-    fcl::DistanceRequestd request(true, false);
-    fcl::DistanceResultd result;
-    fcl::distance(impl_->geometry[k].get(), fcl::Transform3d::Identity(), &axis, local, request, result);
-    const double d_axis = std::max(result.min_distance, 0.0);  // < 0: the axis crosses a triangle
-    out.distance = d_axis - c.radius;
-    out.on_other = impl_->pose[k] * result.nearest_points[0];
-    // The shape-side point is not in a documented frame either: take the capsule's surface
-    // point nearest to the mesh point (exact when that is the mesh's nearest point).
-    const Eigen::Vector3d s = detail::closestOnSegment(out.on_other, c.a, c.b);
-    const Eigen::Vector3d v = out.on_other - s;
-    const double n = v.norm();
-    out.on_robot = s + c.radius * (n > 0.0 ? Eigen::Vector3d(v / n) : detail::anyPerpendicular(c.b - c.a));
-  } catch (const std::exception& e) {
-    rethrowFcl(e, o);
+  // The axis distance is >= 0: nothing is below a bound <= -R. Otherwise search the axis
+  // distances below bound + R, widened by a relative 1e-9 so that rounding never loses one.
+  if (!(bound > -c.radius)) return out;
+  const double axis_bound = (bound + c.radius) * (1.0 + 1e-9) + 1e-300;
+  Eigen::Vector3d on_axis = Eigen::Vector3d::Zero(), on_mesh = Eigen::Vector3d::Zero();
+  // At least the smallest double, so that an axis touching the mesh (0) is found for any bound.
+  const double limit2 = std::max(axis_bound * axis_bound, std::numeric_limits<double>::denorm_min());
+  const double d2 = meshAxisDistance2(m, inverse * c.a, inverse * c.b, limit2, stop, on_axis, on_mesh);
+  if (d2 == kInfinity) return out;
+  out.distance = std::sqrt(d2) - c.radius;
+  if (!(out.distance < bound)) {
+    out.distance = kInfinity;
+    return out;
   }
+  out.on_other = pose * on_mesh;
+  const Eigen::Vector3d s = pose * on_axis;
+  const Eigen::Vector3d v = out.on_other - s;
+  const double n = v.norm();
+  out.on_robot = s + c.radius * (n > 0.0 ? Eigen::Vector3d(v / n) : detail::anyPerpendicular(c.b - c.a));
   return out;
 }
+
+}  // namespace
 
 namespace {
 
@@ -206,7 +269,7 @@ PairDistance sweptDistance(const Capsule& c, const Eigen::Isometry3d& pose, Surf
 
 }  // namespace
 
-PairDistance CollisionWorld::distance(const Capsule& c, int i) const {
+PairDistance CollisionWorld::distance(const Capsule& c, int i, double bound) const {
   const auto k = static_cast<std::size_t>(i);
   const Obstacle& o = obstacles_[k];
   switch (o.type) {
@@ -231,10 +294,10 @@ PairDistance CollisionWorld::distance(const Capsule& c, int i) const {
     case ShapeType::Mesh:
       break;
   }
-  return distanceFcl(c, i);
+  return meshDistance(*impl_->mesh[k], o.pose, impl_->inverse_pose[k], c, bound, 0.0);
 }
 
-double CollisionWorld::signedDistance(const Capsule& c, int i) const {
+double CollisionWorld::signedDistance(const Capsule& c, int i, double bound) const {
   const auto k = static_cast<std::size_t>(i);
   const Obstacle& o = obstacles_[k];
   if (o.type == ShapeType::Sphere || o.type == ShapeType::Capsule) {
@@ -243,7 +306,7 @@ double CollisionWorld::signedDistance(const Capsule& c, int i) const {
     detail::closestSegmentSegment(c.a, c.b, impl_->p0[k], impl_->p1[k], on_capsule, on_obstacle);
     return (on_obstacle - on_capsule).norm() - c.radius - o.radius;
   }
-  return distance(c, i).distance;
+  return distance(c, i, bound).distance;
 }
 
 bool CollisionWorld::intersects(const Capsule& c, int i) const {
@@ -256,7 +319,11 @@ bool CollisionWorld::intersects(const Capsule& c, int i) const {
     return (s - t).squaredNorm() <= r * r;
   }
   // Boxes, cylinders, meshes: the same signed distance as the clearance queries, so the
-  // boolean and the clearance never disagree.
+  // boolean and the clearance never disagree (a mesh search may stop at the first triangle
+  // within the radius: the full minimum is then within it too).
+  if (o.type == ShapeType::Mesh)
+    return meshDistance(*impl_->mesh[k], o.pose, impl_->inverse_pose[k], c, std::nextafter(0.0, 1.0), c.radius)
+               .distance <= 0.0;
   return distance(c, i).distance <= 0.0;
 }
 
@@ -268,7 +335,7 @@ PairDistance CollisionWorld::nearest(const Capsule& c, double cutoff, int* obsta
   PairDistance best;
   int best_i = -1;
   tree_.visitNear(capsuleBounds(c), cutoff, [&](int i) {
-    const PairDistance d = distance(c, i);
+    const PairDistance d = distance(c, i, std::min(best.distance, cutoff));
     if (d.distance < best.distance && d.distance < cutoff) {
       best = d;
       best_i = i;
@@ -286,24 +353,89 @@ CollisionChecker::CollisionChecker(Robot robot, std::shared_ptr<const CollisionW
   if (!world_) throw ParameterError("world", "must not be null (use an empty CollisionWorld for none)");
   options_.validate();
   const int n = options_.capsules_per_section;
+  const std::int64_t total = static_cast<std::int64_t>(robot_.numSections()) * n;
+  require(total <= kMaxCapsules, "CollisionOptions::capsules_per_section",
+          "gives " + std::to_string(total) + " capsules for " + std::to_string(robot_.numSections()) +
+              " sections; at most kMaxCapsules = " + std::to_string(kMaxCapsules) +
+              " (sections x capsules_per_section) are supported");
   num_capsules_ = arcik::numCapsules(robot_, n);
   if (!options_.self_collision) return;
-  // Arc-length interval of every capsule and its section's tube radius.
-  std::vector<double> s0, s1, r;
+  // Arc-length interval of every capsule and its section's tube radius, folded into the rule's
+  // two numbers per capsule.
+  pair_key_.reserve(static_cast<std::size_t>(num_capsules_));
+  pair_threshold_.reserve(static_cast<std::size_t>(num_capsules_));
   double s = 0.0;
   for (const Section& sec : robot_.sections())
     for (int j = 0; j < n; ++j) {
-      s0.push_back(s + sec.length * j / n);
-      s1.push_back(s + sec.length * (j + 1) / n);
-      r.push_back(sec.radius);
+      const double s0 = s + sec.length * j / n, s1 = s + sec.length * (j + 1) / n;
+      pair_key_.push_back(s0 - 2.0 * sec.radius);
+      pair_threshold_.push_back(s1 + 2.0 * sec.radius - 1e-9);
       if (j + 1 == n) s += sec.length;
     }
-  for (int i = 0; i < num_capsules_; ++i)
-    for (int j = i + 2; j < num_capsules_; ++j) {
-      const auto a = static_cast<std::size_t>(i), b = static_cast<std::size_t>(j);
-      // Rule of the header: the gap along the backbone must be at least 2 (r_i + r_j).
-      if (s0[b] - s1[a] >= 2.0 * (r[a] + r[b]) - 1e-9) self_pairs_.emplace_back(i, j);
+  // numSelfPairs: for i from the end, count the keys of j >= i + 2 that reach i's threshold
+  // (a Fenwick tree over the keys' ranks): O(n log n), nothing per pair.
+  std::vector<double> sorted = pair_key_;
+  std::sort(sorted.begin(), sorted.end());
+  std::vector<std::int64_t> fenwick(sorted.size() + 1, 0);
+  std::int64_t inserted = 0;
+  for (int i = num_capsules_ - 3; i >= 0; --i) {
+    const double key = pair_key_[static_cast<std::size_t>(i + 2)];
+    for (auto r = static_cast<std::size_t>(std::lower_bound(sorted.begin(), sorted.end(), key) - sorted.begin()) + 1;
+         r < fenwick.size(); r += r & (~r + 1))
+      ++fenwick[r];
+    ++inserted;
+    // Keys below the threshold: ranks [1, below].
+    std::int64_t under = 0;
+    for (auto r = static_cast<std::size_t>(
+             std::lower_bound(sorted.begin(), sorted.end(), pair_threshold_[static_cast<std::size_t>(i)]) - sorted.begin());
+         r > 0; r -= r & (~r + 1))
+      under += fenwick[r];
+    num_self_pairs_ += inserted - under;
+  }
+  buildChainTree();
+}
+
+bool CollisionChecker::selfPairChecked(int i, int j) const {
+  if (!options_.self_collision || i == j || std::min(i, j) < 0 || std::max(i, j) >= num_capsules_) return false;
+  return pairChecked(std::min(i, j), std::max(i, j));
+}
+
+void CollisionChecker::buildChainTree() {
+  constexpr int kLeafSize = 8;
+  chain_tree_.clear();
+  chain_tree_.reserve(static_cast<std::size_t>(2 * (num_capsules_ / kLeafSize + 1)));
+  // Preorder: a node is created before its children, so a reverse sweep sees children first.
+  struct Todo {
+    int node, depth;
+  };
+  std::vector<Todo> todo;
+  chain_tree_.push_back(ChainNode{0, num_capsules_, -1, -1, -1, 0.0, 0.0});
+  todo.push_back({0, 1});
+  chain_depth_ = 1;
+  while (!todo.empty()) {
+    const Todo t = todo.back();
+    todo.pop_back();
+    chain_depth_ = std::max(chain_depth_, t.depth);
+    const ChainNode n = chain_tree_[static_cast<std::size_t>(t.node)];
+    if (n.last - n.first <= kLeafSize) continue;
+    const int mid = n.first + (n.last - n.first) / 2;
+    const int l = static_cast<int>(chain_tree_.size());
+    chain_tree_.push_back(ChainNode{n.first, mid, -1, -1, t.node, 0.0, 0.0});
+    chain_tree_.push_back(ChainNode{mid, n.last, -1, -1, t.node, 0.0, 0.0});
+    chain_tree_[static_cast<std::size_t>(t.node)].left = l;
+    chain_tree_[static_cast<std::size_t>(t.node)].right = l + 1;
+    todo.push_back({l + 1, t.depth + 1});
+    todo.push_back({l, t.depth + 1});
+  }
+  for (auto it = chain_tree_.rbegin(); it != chain_tree_.rend(); ++it) {
+    ChainNode& n = *it;
+    n.max_key = -kInfinity;
+    n.min_threshold = kInfinity;
+    for (int i = n.first; i < n.last; ++i) {
+      n.max_key = std::max(n.max_key, pair_key_[static_cast<std::size_t>(i)]);
+      n.min_threshold = std::min(n.min_threshold, pair_threshold_[static_cast<std::size_t>(i)]);
     }
+  }
 }
 
 CollisionChecker::Scratch CollisionChecker::makeScratch() const {
@@ -311,6 +443,8 @@ CollisionChecker::Scratch CollisionChecker::makeScratch() const {
   s.capsules.reserve(static_cast<std::size_t>(num_capsules_));
   s.spheres.reserve(static_cast<std::size_t>(num_capsules_));
   s.candidates.reserve(static_cast<std::size_t>(world_->size()));
+  s.chain_boxes.reserve(chain_tree_.size());
+  s.chain_bounds.reserve(chain_tree_.size());
   return s;
 }
 
@@ -323,6 +457,63 @@ void CollisionChecker::updateChain(const Eigen::VectorXd& q, Scratch& scratch) c
     const Capsule& c = scratch.capsules[i];
     scratch.spheres[i] << 0.5 * (c.a + c.b), 0.5 * (c.b - c.a).norm() + c.radius;
   }
+  if (!chain_tree_.empty()) updateChainBoxes(scratch);
+}
+
+void CollisionChecker::updateChainBoxes(Scratch& scratch) const {
+  scratch.chain_boxes.resize(chain_tree_.size());
+  for (std::size_t k = chain_tree_.size(); k-- > 0;) {
+    const ChainNode& n = chain_tree_[k];
+    Aabb& box = scratch.chain_boxes[k];
+    if (n.left >= 0) {
+      box = scratch.chain_boxes[static_cast<std::size_t>(n.left)];
+      box.extend(scratch.chain_boxes[static_cast<std::size_t>(n.right)]);
+    } else {
+      box.setEmpty();
+      for (int i = n.first; i < n.last; ++i) box.extend(capsuleBounds(scratch.capsules[static_cast<std::size_t>(i)]));
+    }
+  }
+}
+
+template <class Prune, class Leaf>
+bool CollisionChecker::visitSelfLeaves(const Scratch& /*scratch*/, Prune&& prune, Leaf&& leaf) const {
+  if (chain_tree_.empty()) return true;
+  // Each step replaces one pair by at most four one level down: 3 depth + 1 entries suffice
+  // (depth <= 17 for kMaxCapsules capsules in leaves of 8).
+  std::array<std::pair<int, int>, 128> stack;
+  int top = 0;
+  stack[static_cast<std::size_t>(top++)] = {0, 0};
+  auto push = [&](int a, int b) { stack[static_cast<std::size_t>(top++)] = {a, b}; };
+  while (top > 0) {
+    const auto [ia, ib] = stack[static_cast<std::size_t>(--top)];
+    const ChainNode& a = chain_tree_[static_cast<std::size_t>(ia)];
+    const ChainNode& b = chain_tree_[static_cast<std::size_t>(ib)];
+    // No checked pair can lie below: every key of b is short of every threshold of a, or no
+    // j > i + 1 exists.
+    if (b.max_key < a.min_threshold) continue;
+    if (ia == ib ? a.last - a.first < 3 : b.last - 1 < a.first + 2) continue;
+    if (ia != ib && prune(ia, ib)) continue;
+    const bool a_leaf = a.left < 0, b_leaf = b.left < 0;
+    if (a_leaf && b_leaf) {
+      if (!leaf(a, b)) return false;
+    } else if (ia == ib) {
+      push(a.right, a.right);
+      push(a.left, a.right);
+      push(a.left, a.left);
+    } else if (a_leaf) {
+      push(ia, b.right);
+      push(ia, b.left);
+    } else if (b_leaf) {
+      push(a.right, ib);
+      push(a.left, ib);
+    } else {
+      push(a.right, b.right);
+      push(a.right, b.left);
+      push(a.left, b.right);
+      push(a.left, b.left);
+    }
+  }
+  return true;
 }
 
 PairDistance CollisionChecker::capsuleDistance(const Capsule& a, const Capsule& b) {
@@ -343,31 +534,56 @@ inline bool spheresApart(const Eigen::Vector4d& a, const Eigen::Vector4d& b, dou
   return reach <= 0.0 || (a.head<3>() - b.head<3>()).squaredNorm() >= reach * reach;
 }
 
+// Whether two boxes are more than 0 and at least `gap` apart (then so are the capsules in them).
+inline bool boxesApart(const Aabb& a, const Aabb& b, double gap) {
+  const double d = aabbDistance(a, b);
+  return d > 0.0 && d >= gap;
+}
+
 }  // namespace
+
+// Calls f(i, j) for every checked pair i < j with i in leaf a and j in leaf b (a == b, or a's
+// capsules before b's), until f returns false.
+template <class F>
+static bool forCheckedPairs(int a_first, int a_last, int b_first, int b_last, bool same, F&& f) {
+  for (int i = a_first; i < a_last; ++i)
+    for (int j = same ? i + 2 : std::max(b_first, i + 2); j < b_last; ++j)
+      if (!f(i, j)) return false;
+  return true;
+}
 
 bool CollisionChecker::inCollision(const Eigen::VectorXd& q, Scratch& scratch) const {
   updateChain(q, scratch);
   const auto& caps = scratch.capsules;
   const auto& sph = scratch.spheres;
+  const auto& boxes = scratch.chain_boxes;
   if (!world_->empty())
     for (const Capsule& c : caps)
       if (world_->inCollision(c)) return true;
-  for (const auto& [i, j] : self_pairs_) {
-    if (spheresApart(sph[static_cast<std::size_t>(i)], sph[static_cast<std::size_t>(j)], 1e-12)) continue;
-    const Capsule& a = caps[static_cast<std::size_t>(i)];
-    const Capsule& b = caps[static_cast<std::size_t>(j)];
-    Eigen::Vector3d s, t;
-    detail::closestSegmentSegment(a.a, a.b, b.a, b.b, s, t);
-    const double r = a.radius + b.radius;
-    if ((s - t).squaredNorm() <= r * r) return true;
-  }
-  return false;
+  return !visitSelfLeaves(
+      scratch,
+      [&](int a, int b) {
+        return !aabbOverlap(boxes[static_cast<std::size_t>(a)], boxes[static_cast<std::size_t>(b)]);
+      },
+      [&](const ChainNode& a, const ChainNode& b) {
+        return forCheckedPairs(a.first, a.last, b.first, b.last, &a == &b, [&](int i, int j) {
+          if (!pairChecked(i, j)) return true;
+          if (spheresApart(sph[static_cast<std::size_t>(i)], sph[static_cast<std::size_t>(j)], 1e-12)) return true;
+          const Capsule& ca = caps[static_cast<std::size_t>(i)];
+          const Capsule& cb = caps[static_cast<std::size_t>(j)];
+          Eigen::Vector3d s, t;
+          detail::closestSegmentSegment(ca.a, ca.b, cb.a, cb.b, s, t);
+          const double r = ca.radius + cb.radius;
+          return (s - t).squaredNorm() > r * r;
+        });
+      });
 }
 
 ClosestPair CollisionChecker::closestPair(const Eigen::VectorXd& q, Scratch& scratch) const {
   updateChain(q, scratch);
   const auto& caps = scratch.capsules;
   const auto& sph = scratch.spheres;
+  const auto& boxes = scratch.chain_boxes;
   ClosestPair best;
   if (!world_->empty()) {
     const AabbTree& tree = world_->broadPhase();
@@ -375,7 +591,7 @@ ClosestPair CollisionChecker::closestPair(const Eigen::VectorXd& q, Scratch& scr
       const Capsule& c = caps[static_cast<std::size_t>(ci)];
       // One bound shared by all capsules: later capsules only look where they could win.
       tree.visitNear(capsuleBounds(c), best.distance, [&](int i) {
-        const PairDistance d = world_->distance(c, i);
+        const PairDistance d = world_->distance(c, i, best.distance);
         if (d.distance < best.distance) {
           best.distance = d.distance;
           best.capsule = ci;
@@ -388,20 +604,29 @@ ClosestPair CollisionChecker::closestPair(const Eigen::VectorXd& q, Scratch& scr
       });
     }
   }
-  for (const auto& [i, j] : self_pairs_) {
-    if (best.distance < kInfinity &&
-        spheresApart(sph[static_cast<std::size_t>(i)], sph[static_cast<std::size_t>(j)], best.distance))
-      continue;
-    const PairDistance d = capsuleDistance(caps[static_cast<std::size_t>(i)], caps[static_cast<std::size_t>(j)]);
-    if (d.distance < best.distance) {
-      best.distance = d.distance;
-      best.capsule = i;
-      best.obstacle = -1;
-      best.other_capsule = j;
-      best.on_robot = d.on_robot;
-      best.on_other = d.on_other;
-    }
-  }
+  visitSelfLeaves(
+      scratch,
+      [&](int a, int b) {
+        return boxesApart(boxes[static_cast<std::size_t>(a)], boxes[static_cast<std::size_t>(b)], best.distance);
+      },
+      [&](const ChainNode& a, const ChainNode& b) {
+        return forCheckedPairs(a.first, a.last, b.first, b.last, &a == &b, [&](int i, int j) {
+          if (!pairChecked(i, j)) return true;
+          if (best.distance < kInfinity &&
+              spheresApart(sph[static_cast<std::size_t>(i)], sph[static_cast<std::size_t>(j)], best.distance))
+            return true;
+          const PairDistance d = capsuleDistance(caps[static_cast<std::size_t>(i)], caps[static_cast<std::size_t>(j)]);
+          if (d.distance < best.distance) {
+            best.distance = d.distance;
+            best.capsule = i;
+            best.obstacle = -1;
+            best.other_capsule = j;
+            best.on_robot = d.on_robot;
+            best.on_other = d.on_other;
+          }
+          return true;
+        });
+      });
   return best;
 }
 
@@ -437,7 +662,7 @@ void CollisionChecker::obstacleClearances(const std::vector<Capsule>& caps, doub
         // The boxes' squared gap: a lower bound of the distance (as in AabbTree::visitNear).
         const double gap2 = (box.min() - b.max()).cwiseMax(b.min() - box.max()).cwiseMax(0.0).squaredNorm();
         if (gap2 > 0.0 && (best <= 0.0 || gap2 >= best * best)) continue;
-        const double d = world_->signedDistance(c, i);
+        const double d = world_->signedDistance(c, i, best);
         if (d < best) {
           best = d;
           found = true;
@@ -460,16 +685,57 @@ void CollisionChecker::capsuleClearances(const Eigen::VectorXd& q, Scratch& scra
     else
       for (std::size_t ci = 0; ci < caps.size(); ++ci) out[ci] = world_->nearest(caps[ci], cutoff).distance;
   }
-  for (const auto& [i, j] : self_pairs_) {
-    const auto a = static_cast<std::size_t>(i), b = static_cast<std::size_t>(j);
-    // Skip unless the pair could come below the cutoff and improve one of its two entries.
-    if (spheresApart(sph[a], sph[b], std::min(cutoff, std::max(out[a], out[b])))) continue;
-    const double d = capsuleDistance(caps[a], caps[b]).distance;
-    if (d < cutoff) {
-      out[a] = std::min(out[a], d);
-      out[b] = std::min(out[b], d);
+  if (chain_tree_.empty()) return;
+  // Self pairs: a node pair is skipped unless its boxes could come below the cutoff and improve
+  // an entry below them (chain_bounds: the largest entry per node, kept up to date upwards).
+  const auto& boxes = scratch.chain_boxes;
+  auto& bounds = scratch.chain_bounds;
+  bounds.resize(chain_tree_.size());
+  for (std::size_t k = chain_tree_.size(); k-- > 0;) {
+    const ChainNode& n = chain_tree_[k];
+    if (n.left >= 0) {
+      bounds[k] = std::max(bounds[static_cast<std::size_t>(n.left)], bounds[static_cast<std::size_t>(n.right)]);
+    } else {
+      bounds[k] = -kInfinity;
+      for (int i = n.first; i < n.last; ++i) bounds[k] = std::max(bounds[k], out[static_cast<std::size_t>(i)]);
     }
   }
+  auto refresh = [&](const ChainNode& leaf) {
+    auto k = static_cast<std::size_t>(&leaf - chain_tree_.data());
+    double m = -kInfinity;
+    for (int i = leaf.first; i < leaf.last; ++i) m = std::max(m, out[static_cast<std::size_t>(i)]);
+    bounds[k] = m;
+    for (int p = leaf.parent; p >= 0; p = chain_tree_[static_cast<std::size_t>(p)].parent) {
+      const ChainNode& n = chain_tree_[static_cast<std::size_t>(p)];
+      const double v = std::max(bounds[static_cast<std::size_t>(n.left)], bounds[static_cast<std::size_t>(n.right)]);
+      if (v == bounds[static_cast<std::size_t>(p)]) break;
+      bounds[static_cast<std::size_t>(p)] = v;
+    }
+  };
+  visitSelfLeaves(
+      scratch,
+      [&](int a, int b) {
+        const double gap =
+            std::min(cutoff, std::max(bounds[static_cast<std::size_t>(a)], bounds[static_cast<std::size_t>(b)]));
+        return boxesApart(boxes[static_cast<std::size_t>(a)], boxes[static_cast<std::size_t>(b)], gap);
+      },
+      [&](const ChainNode& na, const ChainNode& nb) {
+        forCheckedPairs(na.first, na.last, nb.first, nb.last, &na == &nb, [&](int i, int j) {
+          if (!pairChecked(i, j)) return true;
+          const auto a = static_cast<std::size_t>(i), b = static_cast<std::size_t>(j);
+          // Skip unless the pair could come below the cutoff and improve one of its two entries.
+          if (spheresApart(sph[a], sph[b], std::min(cutoff, std::max(out[a], out[b])))) return true;
+          const double d = capsuleDistance(caps[a], caps[b]).distance;
+          if (d < cutoff) {
+            out[a] = std::min(out[a], d);
+            out[b] = std::min(out[b], d);
+          }
+          return true;
+        });
+        refresh(na);
+        if (&na != &nb) refresh(nb);
+        return true;
+      });
 }
 
 }  // namespace arcik

@@ -6,6 +6,7 @@
 #include <Eigen/Core>
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace arcik::detail {
 
@@ -165,6 +166,89 @@ inline double minimiseAlongSegment(const Eigen::Vector3d& a, const Eigen::Vector
   }
   if (sd(b) < f) t = 1.0;
   return t;
+}
+
+}  // namespace arcik::detail
+
+namespace arcik::detail {
+
+// Closest point to p on triangle (a, b, c) by its Voronoi regions (Ericson 2005, 5.1.5).
+// Requires a non-degenerate triangle (see triangleIsDegenerate); the result is always a point
+// of the triangle (barycentric weights in [0, 1]).
+inline Eigen::Vector3d closestOnTriangle(const Eigen::Vector3d& p, const Eigen::Vector3d& a, const Eigen::Vector3d& b,
+                                         const Eigen::Vector3d& c) {
+  const Eigen::Vector3d ab = b - a, ac = c - a, ap = p - a;
+  const double d1 = ab.dot(ap), d2 = ac.dot(ap);
+  if (d1 <= 0.0 && d2 <= 0.0) return a;
+  const Eigen::Vector3d bp = p - b;
+  const double d3 = ab.dot(bp), d4 = ac.dot(bp);
+  if (d3 >= 0.0 && d4 <= d3) return b;
+  const double vc = d1 * d4 - d3 * d2;
+  if (vc <= 0.0 && d1 >= 0.0 && d3 <= 0.0) return a + (d1 / (d1 - d3)) * ab;
+  const Eigen::Vector3d cp = p - c;
+  const double d5 = ab.dot(cp), d6 = ac.dot(cp);
+  if (d6 >= 0.0 && d5 <= d6) return c;
+  const double vb = d5 * d2 - d1 * d6;
+  if (vb <= 0.0 && d2 >= 0.0 && d6 <= 0.0) return a + (d2 / (d2 - d6)) * ac;
+  const double va = d3 * d6 - d5 * d4;
+  if (va <= 0.0 && d4 - d3 >= 0.0 && d5 - d6 >= 0.0) return b + ((d4 - d3) / ((d4 - d3) + (d5 - d6))) * (c - b);
+  const double denom = 1.0 / (va + vb + vc);
+  return a + ab * (vb * denom) + ac * (vc * denom);
+}
+
+// Whether the triangle is too close to a segment or a point for its face formulas (zero or
+// sub-1e-12 relative area, or not finite): it is then treated as its three edges, which is
+// exact for a degenerate triangle and within its width for a sliver.
+inline bool triangleIsDegenerate(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& c) {
+  const Eigen::Vector3d ab = b - a, ac = c - a;
+  const double n2 = ab.cross(ac).squaredNorm();
+  return !(n2 > 1e-24 * ab.squaredNorm() * ac.squaredNorm());
+}
+
+// Closest points s on segment [p, q] and t on triangle (a, b, c); returns |s - t|^2 (0 up to
+// rounding when the segment crosses the triangle). Segment vs triangle (Ericson 2005, 5.1.9):
+// unless they intersect, a closest pair has an endpoint of the segment or a point of a
+// triangle edge, so the minimum over the segment vs each edge (5.1.9), each endpoint vs the
+// triangle (5.1.5) and the segment's crossing of the plane vs the triangle is exact. Every
+// candidate is a pair of real points of the two sets: rounding errs by ulps, never by a pair
+// that does not exist.
+// Zero-length segments and degenerate triangles are handled (edges only).
+inline double closestSegmentTriangle(const Eigen::Vector3d& p, const Eigen::Vector3d& q, const Eigen::Vector3d& a,
+                                     const Eigen::Vector3d& b, const Eigen::Vector3d& c, Eigen::Vector3d& s,
+                                     Eigen::Vector3d& t) {
+  double best = std::numeric_limits<double>::infinity();
+  s = p;
+  t = a;
+  auto consider = [&](const Eigen::Vector3d& x, const Eigen::Vector3d& y) {
+    const double d2 = (x - y).squaredNorm();
+    if (d2 < best) {
+      best = d2;
+      s = x;
+      t = y;
+    }
+  };
+  const bool flat = triangleIsDegenerate(a, b, c);
+  if (!flat) {
+    // Where the segment crosses the triangle's plane, x and its closest triangle point (x
+    // itself when x is inside: distance 0 up to rounding). A segment in the plane (both ends
+    // at 0) is left to the edge and endpoint candidates.
+    const Eigen::Vector3d n = (b - a).cross(c - a);
+    const double dp = n.dot(p - a), dq = n.dot(q - a);
+    if (((dp <= 0.0 && dq >= 0.0) || (dp >= 0.0 && dq <= 0.0)) && dp != dq) {
+      const Eigen::Vector3d x = p + std::clamp(dp / (dp - dq), 0.0, 1.0) * (q - p);
+      consider(x, closestOnTriangle(x, a, b, c));
+    }
+    consider(p, closestOnTriangle(p, a, b, c));
+    consider(q, closestOnTriangle(q, a, b, c));
+  }
+  Eigen::Vector3d x, y;
+  closestSegmentSegment(p, q, a, b, x, y);
+  consider(x, y);
+  closestSegmentSegment(p, q, b, c, x, y);
+  consider(x, y);
+  closestSegmentSegment(p, q, c, a, x, y);
+  consider(x, y);
+  return best;
 }
 
 }  // namespace arcik::detail

@@ -556,13 +556,20 @@ class SceneReader {
     return s;
   }
 
-  CollisionOptions collision(const Value& v) {
+  CollisionOptions collision(const Value& v, int sections) {
     const MapReader m(p_, v, kCollisionKeys);
     CollisionOptions c;
     if (m.has("safety_margin")) c.safety_margin = p_.number(m["safety_margin"], Check::NonNegative);
     if (m.has("penalty_weight")) c.penalty_weight = p_.number(m["penalty_weight"], Check::NonNegative);
-    if (m.has("capsules_per_section"))
+    if (m.has("capsules_per_section")) {
       c.capsules_per_section = static_cast<int>(p_.integer(m["capsules_per_section"], 1, 1000));
+      // The checker's limit on the whole chain (CollisionChecker's constructor checks it too).
+      const long long total = static_cast<long long>(sections) * c.capsules_per_section;
+      if (total > kMaxCapsules)
+        p_.fail(m["capsules_per_section"], "gives " + std::to_string(total) + " capsules for " +
+                                               std::to_string(sections) + " sections; at most " +
+                                               std::to_string(kMaxCapsules) + " (sections x capsules_per_section)");
+    }
     if (m.has("self_collision")) c.self_collision = p_.boolean(m["self_collision"]);
     return c;
   }
@@ -758,7 +765,7 @@ Scene parseScene(const std::string& yaml_text, const std::string& display_name) 
   scene.goal = r.goal(top["goal"]);
   if (top.has("solver")) scene.solver = r.solver(top["solver"]);
   scene.solver.options.tolerance_mm = scene.goal.tolerance;
-  if (top.has("collision")) scene.collision = r.collision(top["collision"]);
+  if (top.has("collision")) scene.collision = r.collision(top["collision"], scene.robot.numSections());
   if (top.has("planning")) scene.planning = r.planning(top["planning"]);
   // Planning reuses the scene's goal tolerance and IK budget for its goal samples and targets.
   scene.planning.options.goal.tolerance_mm = scene.goal.tolerance;

@@ -3,6 +3,10 @@
 
 namespace arcik {
 
+// The most capsules a CollisionChecker accepts (sections x capsules_per_section): per-thread
+// buffers and query time grow with it (docs/collision.md).
+constexpr int kMaxCapsules = 200000;
+
 // Thread safety: a value type; distinct objects may be used concurrently, one object not.
 struct CollisionOptions {
   int capsules_per_section = 8;  // capsules sampling each section's arc (docs/collision.md: why 8)

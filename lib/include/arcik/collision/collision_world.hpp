@@ -6,15 +6,18 @@
 // closed form (segment-segment distances; the convex signed distance function of boxes and
 // cylinders minimised along the capsule axis): exact, allocation-free, and robust where FCL
 // 0.7's libccd GJK is not (Debian's libfcl keeps its assertions, and GJK aborts the process on
-// some touching configurations). Meshes go through FCL (fcl::BVHModel<OBBRSS>): BVH distance,
-// and when penetrating the deepest of FCL's collision contacts as the depth.
-// Broad phase: a static AabbTree over the obstacles' world boxes.
+// some touching configurations). Meshes: FCL's BVH (fcl::BVHModel<OBBRSS>) traversed by arcik
+// with its OBBs as lower bounds, the leaves by an exact segment-triangle distance; no FCL
+// distance or collision query is ever called, so no input can reach libccd.
+// Broad phase: a static AabbTree over the obstacles' world boxes; self pairs: a bounding-box
+// tree over the capsule chain, rebuilt per query in the Scratch.
 // FCL types never appear in this header (pimpl).
 //
 // Thread safety: a CollisionWorld and a CollisionChecker are immutable after construction and
 // their const queries may run concurrently; each thread passes its own Scratch.
 
 #include <Eigen/Core>
+#include <cstdint>
 #include <limits>
 #include <memory>
 #include <utility>
@@ -56,14 +59,14 @@ class CollisionWorld {
   const Aabb& bounds(int i) const { return tree_.box(i); }
   const AabbTree& broadPhase() const { return tree_; }
 
-  // Signed distance between a capsule and obstacle i (closed form; FCL for meshes).
-  PairDistance distance(const Capsule& c, int i) const;
-  // distance(c, i).distance, bit for bit, without the witness points (cheaper for spheres and
-  // capsules: the clearance queries' inner loop).
-  double signedDistance(const Capsule& c, int i) const;
-  // The same through FCL's signed distance for every shape (cross-checks the closed forms;
-  // libccd GJK/EPA: converges to ~1e-6 mm separated, ~1e-3 mm penetrating).
-  PairDistance distanceFcl(const Capsule& c, int i) const;
+  // Signed distance between a capsule and obstacle i (closed form; meshes: the axis-triangle
+  // distance minus the radius, docs/collision.md). Exact, bit for bit the same, whenever it is
+  // below `bound`; otherwise a value >= bound (kInfinity when a mesh holds nothing below it):
+  // a bound lets the mesh search prune.
+  PairDistance distance(const Capsule& c, int i, double bound = kInfinity) const;
+  // distance(c, i, bound).distance, bit for bit, without the witness points (cheaper for
+  // spheres and capsules: the clearance queries' inner loop).
+  double signedDistance(const Capsule& c, int i, double bound = kInfinity) const;
   // Whether the capsule touches or penetrates obstacle i (distance <= 0).
   bool intersects(const Capsule& c, int i) const;
 
@@ -102,12 +105,14 @@ struct ClosestPair {
 // against each other only when the backbone arc length between them (from the end of i to the
 // start of j) is at least 2 (r_i + r_j), with r the sections' tube radii, and j > i + 1.
 // Closer capsules are neighbours along the tube, which no smooth bend can make collide
-// (docs/collision.md).
+// (docs/collision.md). The rule is kept per capsule (O(capsules)), never as a list of pairs.
 // Thread safety: immutable after construction; const members may be called from any number of threads
 // (each passing its own Scratch).
 class CollisionChecker {
  public:
   // Validates the options; the robot and the world must outlive nothing (copied / shared).
+  // ParameterError("CollisionOptions::capsules_per_section") when sections x capsules_per_section
+  // exceeds kMaxCapsules.
   CollisionChecker(Robot robot, std::shared_ptr<const CollisionWorld> world, CollisionOptions options = {});
 
   const Robot& robot() const { return robot_; }
@@ -115,8 +120,11 @@ class CollisionChecker {
   const std::shared_ptr<const CollisionWorld>& worldPtr() const { return world_; }
   const CollisionOptions& options() const { return options_; }
   int numCapsules() const { return num_capsules_; }
-  // The self pairs that are checked (empty when options().self_collision is false).
-  const std::vector<std::pair<int, int>>& selfPairs() const { return self_pairs_; }
+  // Whether capsules i and j (either order, both in [0, numCapsules())) are checked against
+  // each other: the exclusion rule above; false when options().self_collision is false.
+  bool selfPairChecked(int i, int j) const;
+  // How many pairs selfPairChecked accepts (counted at construction, not stored).
+  std::int64_t numSelfPairs() const { return num_self_pairs_; }
 
   // Per-thread buffers. After a query, `capsules` holds the chain at the queried q.
   // Thread safety: not thread-safe; one object per thread (scratch state).
@@ -124,6 +132,8 @@ class CollisionChecker {
     std::vector<Capsule> capsules;
     std::vector<Eigen::Vector4d> spheres;  // bounding sphere of each capsule (centre, radius)
     std::vector<int> candidates;           // broad-phase hits of one section (capsuleClearances)
+    std::vector<Aabb> chain_boxes;         // self broad phase: each chain-tree node's box
+    std::vector<double> chain_bounds;      // and the largest clearance below it (capsuleClearances)
   };
   Scratch makeScratch() const;
 
@@ -146,7 +156,29 @@ class CollisionChecker {
   std::shared_ptr<const CollisionWorld> world_;
   CollisionOptions options_;
   int num_capsules_ = 0;
-  std::vector<std::pair<int, int>> self_pairs_;
+  // The exclusion rule per capsule: i < j is checked iff j > i + 1 and
+  // pair_key_[j] >= pair_threshold_[i] (s_start(j) - 2 r_j >= s_end(i) + 2 r_i, 1e-9 slack).
+  std::vector<double> pair_key_, pair_threshold_;
+  std::int64_t num_self_pairs_ = 0;
+  // Self broad phase: a static binary tree over ranges of the chain (preorder, root 0); per
+  // node the capsule range and the rule's bounds for it (largest key, smallest threshold).
+  struct ChainNode {
+    int first = 0, last = 0;     // capsules [first, last)
+    int left = -1, right = -1;   // children (-1: leaf)
+    int parent = -1;
+    double max_key = 0.0, min_threshold = 0.0;
+  };
+  std::vector<ChainNode> chain_tree_;
+  int chain_depth_ = 0;
+  bool pairChecked(int i, int j) const {  // i < j
+    return j > i + 1 && pair_key_[static_cast<std::size_t>(j)] >= pair_threshold_[static_cast<std::size_t>(i)];
+  }
+  void buildChainTree();
+  void updateChainBoxes(Scratch& scratch) const;
+  // Calls leaf(A, B) for every pair of chain-tree leaves (A before B, or A == B) that may hold
+  // a checked pair and is not pruned by prune(A, B) (nodes); stops when leaf returns false.
+  template <class Prune, class Leaf>
+  bool visitSelfLeaves(const Scratch& scratch, Prune&& prune, Leaf&& leaf) const;
   void updateChain(const Eigen::VectorXd& q, Scratch& scratch) const;
   void obstacleClearances(const std::vector<Capsule>& caps, double cutoff, std::vector<int>& candidates,
                           std::vector<double>& out) const;

@@ -1,6 +1,7 @@
 #pragma once
-// Obstacles as plain geometry (millimetres, radians). A CollisionWorld turns them into FCL
-// objects; the descriptions themselves are immutable values shared between threads.
+// Obstacles as plain geometry (millimetres, radians). A CollisionWorld turns them into its
+// collision geometry (an FCL BVH for meshes); the descriptions themselves are immutable values
+// shared between threads.
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
