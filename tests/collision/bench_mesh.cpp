@@ -78,3 +78,28 @@ TEST_CASE("mesh query times", "[.bench][mesh_bench]") {
     std::printf("%-19s %14.2f %13.2f %26.2f\n", w.name, t_in, t_cl, t_pc);
   }
 }
+
+TEST_CASE("long robot query times", "[.bench][self_bench]") {
+  // 50 sections x 1000 capsules (50,000 capsules, 1.25e9 checked self pairs), no obstacles.
+  std::vector<Section> sections(50);
+  for (auto& s : sections) s.radius = 5.0;
+  const Robot robot(sections, "long");
+  CollisionOptions opt;
+  opt.capsules_per_section = 1000;
+  const auto t0 = std::chrono::steady_clock::now();
+  const CollisionChecker checker(robot, std::make_shared<CollisionWorld>(), opt);
+  const double build_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  auto s = checker.makeScratch();
+  std::vector<double> d;
+  detail::Rng rng(9);
+  std::vector<Eigen::VectorXd> qs{robot.straightConfiguration()};
+  for (int i = 0; i < 9; ++i) qs.push_back(randomConfig(robot, rng, 0.3));
+  const double in = usPerCall(qs, [&](const Eigen::VectorXd& q) { return checker.inCollision(q, s) ? 1.0 : 0.0; });
+  const double cl = usPerCall(qs, [&](const Eigen::VectorXd& q) { return checker.clearance(q, s); });
+  const double pc = usPerCall(qs, [&](const Eigen::VectorXd& q) {
+    checker.capsuleClearances(q, s, 2.0, d);
+    return d[0];
+  });
+  std::printf("50 x 1000 capsules: checker %.1f ms, inCollision %.2f ms, clearance %.2f ms, capsuleClearances(2mm) %.2f ms\n",
+              build_ms, in / 1e3, cl / 1e3, pc / 1e3);
+}

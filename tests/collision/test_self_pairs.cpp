@@ -101,7 +101,7 @@ TEST_CASE("the self broad phase equals brute force over every checked pair", "[c
   CHECK(free > 20);
 }
 
-TEST_CASE("50 sections x 1000 capsules: no pair list, queries in milliseconds", "[collision][self]") {
+TEST_CASE("50 sections x 1000 capsules: no pair list and queries in milliseconds", "[collision][self]") {
   std::vector<Section> sections(50);
   for (auto& s : sections) s.radius = 5.0;
   const Robot robot(sections, "long");

@@ -94,15 +94,24 @@ std::unique_ptr<const MeshGeometry> makeMesh(const Obstacle& o) {
 }
 
 // A lower bound of the squared distance from segment [a, b] to anything inside the oriented
-// box: the gap between the box and the segment's bounding box in the box's frame, shrunk by a
-// relative 1e-9 so that the rounding of FCL's fit and of this transform can never prune a
-// triangle that is nearer. Not finite (a degenerate fit): 0, i.e. never pruned.
+// box: in the box's frame, the smallest gap between the box and the bounding boxes of the
+// segment's four quarters (tighter than one box around a slanted segment), shrunk by a relative
+// 1e-9 so that the rounding of FCL's fit and of this transform can never prune a triangle that
+// is nearer. Not finite (a degenerate fit): 0, i.e. never pruned.
 inline double obbLowerBound2(const fcl::OBBd& box, const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
   const Eigen::Vector3d pa = box.axis.transpose() * (a - box.To), pb = box.axis.transpose() * (b - box.To);
-  const Eigen::Vector3d lo = pa.cwiseMin(pb), hi = pa.cwiseMax(pb);
-  const double slack = 1e-9 * (1.0 + box.extent.maxCoeff() + lo.cwiseAbs().cwiseMax(hi.cwiseAbs()).maxCoeff());
-  const Eigen::Vector3d gap = ((lo - box.extent).cwiseMax(-box.extent - hi).array() - slack).cwiseMax(0.0);
-  const double g2 = gap.squaredNorm();
+  const Eigen::Vector3d step = 0.25 * (pb - pa);
+  const double slack =
+      1e-9 * (1.0 + box.extent.maxCoeff() + pa.cwiseAbs().cwiseMax(pb.cwiseAbs()).maxCoeff());
+  double g2 = kInfinity;
+  Eigen::Vector3d from = pa;
+  for (int k = 1; k <= 4; ++k) {
+    const Eigen::Vector3d to = k == 4 ? pb : Eigen::Vector3d(pa + k * step);
+    const Eigen::Vector3d lo = from.cwiseMin(to), hi = from.cwiseMax(to);
+    const Eigen::Vector3d gap = ((lo - box.extent).cwiseMax(-box.extent - hi).array() - slack).cwiseMax(0.0);
+    g2 = std::min(g2, gap.squaredNorm());
+    from = to;
+  }
   return g2 >= 0.0 && g2 < kInfinity ? g2 : 0.0;
 }
 
