@@ -1,9 +1,15 @@
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 
+# What every program shares: stop requests, strict numbers, output checks, plotting scripts.
+add_library(arcik_app_support STATIC interruption.cpp app_support.cpp)
+target_link_libraries(arcik_app_support PUBLIC arcik::arcik nlohmann_json::nlohmann_json)
+target_compile_options(arcik_app_support PRIVATE -Wall -Wextra -Wpedantic)
+target_compile_definitions(arcik_app_support PRIVATE ARCIK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
 # Experiments 1 and 2 of the paper (docs/experiments.md).
 add_executable(paper_experiments paper_experiments.cpp experiment_report.cpp)
-target_link_libraries(paper_experiments PRIVATE arcik::arcik CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_link_libraries(paper_experiments PRIVATE arcik_app_support CLI11::CLI11)
 target_compile_options(paper_experiments PRIVATE -Wall -Wextra -Wpedantic)
 target_compile_definitions(paper_experiments PRIVATE
   ARCIK_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
@@ -11,8 +17,8 @@ target_compile_definitions(paper_experiments PRIVATE
   ARCIK_VERSION="${PROJECT_VERSION}")
 
 # Collision-aware IK on scene files (docs/plan_scene.md) and experiment 3 (docs/experiments.md).
-add_library(arcik_scene_report STATIC scene_report.cpp interruption.cpp)
-target_link_libraries(arcik_scene_report PUBLIC arcik::arcik nlohmann_json::nlohmann_json)
+add_library(arcik_scene_report STATIC scene_report.cpp)
+target_link_libraries(arcik_scene_report PUBLIC arcik_app_support)
 target_compile_options(arcik_scene_report PRIVATE -Wall -Wextra -Wpedantic)
 target_compile_definitions(arcik_scene_report PRIVATE ARCIK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
@@ -38,7 +44,8 @@ set_property(CACHE ARCIK_WITH_PAGMO PROPERTY STRINGS AUTO ON OFF)
 add_executable(arcik_bench
   arcik_bench/main.cpp arcik_bench/harness.cpp arcik_bench/fk.cpp arcik_bench/solvers.cpp
   arcik_bench/random_targets.cpp arcik_bench/collision.cpp arcik_bench/batch_threads.cpp)
-target_link_libraries(arcik_bench PRIVATE arcik::arcik CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_link_libraries(arcik_bench PRIVATE arcik_app_support CLI11::CLI11)
+target_include_directories(arcik_bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_options(arcik_bench PRIVATE -Wall -Wextra -Wpedantic)
 string(TOUPPER "${CMAKE_BUILD_TYPE}" ARCIK_BUILD_TYPE_UPPER)
 if(ARCIK_NATIVE)

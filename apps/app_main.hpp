@@ -1,13 +1,15 @@
 #pragma once
 // What every arcik program does in main(): run, and turn an exception into one line on stderr
 // and the documented exit code: 2 for bad input (command line, scene file, parameters, robot
-// description), 1 for a run-time failure (files, anything else).
+// description, an output path refused before the work), 1 for a run-time failure (files,
+// anything else).
 
 #include <cstdio>
 #include <exception>
 #include <stdexcept>
 
 #include "arcik/errors.hpp"
+#include "arcik/io/atomic_file.hpp"
 #include "arcik/io/scene.hpp"
 
 namespace arcik::app {
@@ -28,6 +30,8 @@ int guardedMain(const char* program, Run&& run) {
   } catch (const BadInput& e) {
     return fail(e, 2);
   } catch (const SceneError& e) {
+    return fail(e, 2);
+  } catch (const OutputPathError& e) {  // an output refused before the work (checkOutputs)
     return fail(e, 2);
   } catch (const ParameterError& e) {
     return fail(e, 2);

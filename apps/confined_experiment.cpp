@@ -12,6 +12,7 @@
 #include <CLI/CLI.hpp>
 
 #include "app_main.hpp"
+#include "app_support.hpp"
 #include <cstdio>
 #include <iostream>
 #include <sstream>
@@ -54,12 +55,13 @@ int run(int argc, char** argv) {
                "without the collision penalty; JSON results, a Markdown table and figures."};
   std::string scene_path = std::string(ARCIK_SOURCE_DIR) + "/scenes/paper_confined.yaml";
   std::string out_dir = "out/experiment3";
-  int runs = 50;
-  std::uint64_t seed = 1;
+  std::string runs_text = "50", seed_text, records_text;
   bool no_figures = false, quiet = false;
   app.add_option("--scene", scene_path, "scene file")->capture_default_str();
-  app.add_option("--runs", runs, "random runs per configuration (paper: 50)")->capture_default_str();
-  CLI::Option* seed_opt = app.add_option("--seed", seed, "base seed (default: the scene's)");
+  app.add_option("--runs", runs_text, "random runs per configuration (paper: 50; at most 1000000)")->capture_default_str();
+  CLI::Option* seed_opt = app.add_option("--seed", seed_text, "base seed, 0..2^64-1 (default: the scene's)");
+  app.add_option("--records", records_text,
+                 "per-run detail in the JSON results: summary, runs or full (default: full up to 1000 runs, else runs)");
   app.add_option("--out-dir", out_dir, "output directory")->capture_default_str();
   app.add_flag("--no-figures", no_figures, "do not call scripts/plot_scene.py");
   app.add_flag("--quiet", quiet, "no table on stdout, no progress on stderr");
@@ -70,10 +72,23 @@ int run(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     throw BadInput(e.what());
   }
-  if (runs < 1) throw BadInput("--runs: must be >= 1 (got " + std::to_string(runs) + ")");
+  const int runs = arcik::app::parseInt("--runs", runs_text, 1, 1000000);
+  const bool seed_given = seed_opt->count() > 0;
+  const std::uint64_t seed = seed_given ? arcik::app::parseUnsigned("--seed", seed_text, 0, UINT64_MAX) : 0;
+  arcik::RecordLevel records = arcik::defaultRecordLevel(runs);
+  if (!records_text.empty() && !arcik::parseRecordLevel(records_text, records))
+    throw BadInput("--records: must be summary, runs or full (got '" + records_text.substr(0, 40) + "')");
   if (out_dir.empty()) throw BadInput("--out-dir: must not be empty");
 
   const arcik::Scene scene = arcik::loadScene(scene_path);
+  // Every output checked before the work (docs/errors.md E30-E32).
+  std::vector<arcik::OutputSpec> outputs;
+  for (const Config& c : kConfigs) {
+    outputs.push_back({out_dir + "/" + c.file + ".json", "--out-dir file"});
+    if (!no_figures && *c.figure) outputs.push_back({out_dir + "/" + c.figure + ".png", "--out-dir file"});
+  }
+  outputs.push_back({out_dir + "/table.md", "--out-dir file"});
+  arcik::app::prepareOutputs(outputs, arcik::app::sceneInputs(scene));
   const arcik::SceneSetup setup = arcik::makeSceneSetup(scene);
   std::string command_line;
   for (int i = 0; i < argc; ++i) command_line += (i ? " " : "") + std::string(argv[i]);
@@ -82,14 +97,14 @@ int run(int argc, char** argv) {
   const Eigen::Vector3d& g = scene.goal.position;
   table << "Experiment 3 (" << scene.path << "): goal [" << g.x() << ", " << g.y() << ", " << g.z() << "] mm, tolerance "
         << scene.goal.tolerance << " mm, " << runs << " runs per configuration, base seed "
-        << (seed_opt->count() ? seed : scene.solver.options.seed) << ".\n\n"
+        << (seed_given ? seed : scene.solver.options.seed) << ".\n\n"
         << arcik::sceneTableHeader();
   std::size_t pso_free_collisions = 0, lm_penalty_successes = 0;
   for (const Config& c : kConfigs) {
     arcik::SceneRunPlan plan = arcik::scenePlan(scene);
     plan.solver = c.solver;
     plan.penalize = c.penalize;
-    if (seed_opt->count()) plan.options.seed = seed;
+    if (seed_given) plan.options.seed = seed;
     // One unrecorded solve first, so the first timed run does not pay for cold caches.
     arcik::SceneRunPlan warm = plan;
     warm.runs = 1;
@@ -117,16 +132,24 @@ int run(int argc, char** argv) {
     report.exit_status = report.summary.successes > 0 ? 0 : 3;
     report.command_line = command_line;
     report.label = c.label;
+    report.runs_requested = runs;
+    report.records = records;
     if (!c.penalize && std::string(c.solver) == "pso") pso_free_collisions = runs - report.summary.collision_free;
     if (c.penalize && std::string(c.solver) == "pso_lm") lm_penalty_successes = report.summary.successes;
 
     const std::string json = out_dir + "/" + c.file + ".json";
-    arcik::writeFileAtomically(json, arcik::sceneResultJson(report).dump(1) + "\n");
+    arcik::writeSceneResult(json, report);
     table << arcik::sceneTableRow(c.label, report.summary);
     if (!no_figures && *c.figure) {
       const std::string title = std::string(c.title) + " (" + std::to_string(report.summary.collision_free) + "/" +
                                 std::to_string(runs) + " collision-free)";
-      arcik::drawSceneFigure(kProgram, json, out_dir + "/" + c.figure + ".png", title, quiet);
+      const std::string png = out_dir + "/" + c.figure + ".png";
+      const arcik::FigureOutcome f = arcik::drawSceneFigure(kProgram, json, png, title, quiet);
+      if (f.status == arcik::FigureOutcome::Interrupted) {
+        std::fprintf(stderr, "%s: interrupted (%s) while drawing %s: figure not made, the table not written (exit status %d)\n",
+                     kProgram, f.reason.c_str(), png.c_str(), f.exit_code);
+        return f.exit_code;
+      }
     }
   }
   const bool holds = pso_free_collisions > 0 && lm_penalty_successes == static_cast<std::size_t>(runs);

@@ -38,7 +38,9 @@ Interruption::Interruption(double time_limit_s) {
   sigaction(SIGTERM, nullptr, &g_old_term);
   if (g_old_int.sa_handler != SIG_IGN) sigaction(SIGINT, &sa, nullptr);
   if (g_old_term.sa_handler != SIG_IGN) sigaction(SIGTERM, &sa, nullptr);
-  if (time_limit_s > 0.0) {
+  // A limit beyond ~31 years would overflow the clock's nanoseconds inside wait_for and fire at
+  // once (the opposite of what was asked): it is no limit. The programs refuse such values.
+  if (time_limit_s > 0.0 && time_limit_s <= 1e9) {
     watchdog_ = std::thread([this, time_limit_s] {
       std::unique_lock<std::mutex> lock(mutex_);
       if (!wake_.wait_for(lock, std::chrono::duration<double>(time_limit_s), [this] { return done_; })) {

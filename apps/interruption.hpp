@@ -20,7 +20,8 @@ constexpr int kExitTimeLimit = 4;  // --time-limit reached; 128 + signal number 
 class Interruption {
  public:
   // Installs the SIGINT / SIGTERM handlers; time_limit_s > 0 also starts a watchdog thread that
-  // requests the stop when that much wall time has passed. Throws if another one exists.
+  // requests the stop when that much wall time has passed (above 1e9 s: no limit, the clock
+  // cannot count that far). Throws if another one exists.
   explicit Interruption(double time_limit_s = 0.0);
   ~Interruption();  // restores the previous handlers, stops and joins the watchdog
   Interruption(const Interruption&) = delete;

@@ -10,6 +10,7 @@
 #include <CLI/CLI.hpp>
 
 #include "app_main.hpp"
+#include "app_support.hpp"
 #include <algorithm>
 #include <cctype>
 #include <chrono>
@@ -28,18 +29,13 @@
 namespace {
 
 constexpr const char* kProgram = "paper_experiments";
+constexpr int kMaxSolves = 100000;  // per solver and experiment (--runs, --points x --runs-per-point)
 
 using arcik::app::BadInput;
 
 std::string lower(std::string s) {
   std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return std::tolower(c); });
   return s;
-}
-
-std::string shellQuote(const std::string& s) {
-  std::string q = "'";
-  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return q + "'";
 }
 
 // Progress on stderr: one updating line on a terminal, a line per solver otherwise.
@@ -65,28 +61,34 @@ class Progress {
   bool quiet_, tty_;
 };
 
-void makeFigures(const std::string& out_dir, bool ran1, bool ran2, bool quiet) {
-  const std::string script = std::string(ARCIK_SOURCE_DIR) + "/scripts/plot_experiments.py";
+// Draws the figures with scripts/plot_experiments.py. Returns the exit status for a stop
+// request (SIGINT / SIGTERM while it ran: 130 / 143), else 0 (also when the figures failed).
+int makeFigures(const std::string& out_dir, bool ran1, bool ran2, bool quiet) {
+  const std::string script = arcik::app::scriptPath("plot_experiments.py");
   struct stat st {};
   if (::stat(script.c_str(), &st) != 0) {
     std::fprintf(stderr, "%s: warning: figures not made: plot script %s not found\n", kProgram, script.c_str());
-    return;
+    return 0;
   }
-  const std::string python = ::access("/usr/bin/python3", X_OK) == 0 ? "/usr/bin/python3" : "python3";
-  std::string cmd = shellQuote(python) + " " + shellQuote(script) + " " + shellQuote(out_dir) + " --experiments ";
-  cmd += ran1 && ran2 ? "1,2" : ran1 ? "1" : "2";
-  if (quiet) cmd += " --quiet";
-  std::fflush(stdout);
-  std::fflush(stderr);
-  const int rc = std::system(cmd.c_str());
-  if (rc == -1 || !WIFEXITED(rc) || WEXITSTATUS(rc) != 0) {
-    const int code = rc != -1 && WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
+  const std::string python = arcik::app::pythonInterpreter();
+  std::vector<std::string> args{python, script, out_dir, "--experiments", ran1 && ran2 ? "1,2" : ran1 ? "1" : "2"};
+  if (quiet) args.push_back("--quiet");
+  const arcik::app::Interruption stop;  // Ctrl-C / SIGTERM while drawing: forwarded, then exit 130 / 143
+  const arcik::app::ScriptOutcome r = arcik::app::runScript(args, false, stop);
+  if (r.interrupted) {
+    std::fprintf(stderr, "%s: interrupted (%s) while drawing the figures; the tables and data in %s are complete (exit status %d)\n",
+                 kProgram, r.reason.c_str(), out_dir.c_str(), r.exit_code);
+    return r.exit_code;
+  }
+  if (!r.ok) {
+    const int code = r.child_status;
     std::fprintf(stderr,
-                 "%s: warning: figures not made (%s exited with %d%s); the tables and data in %s are complete\n",
-                 kProgram, python.c_str(), code,
+                 "%s: warning: figures not made (%s %s%s); the tables and data in %s are complete\n",
+                 kProgram, python.c_str(), r.reason.c_str(),
                  code == 127 ? ": python3 not found" : code == 3 ? ": matplotlib/numpy missing" : "",
                  out_dir.c_str());
   }
+  return 0;
 }
 
 double secondsSince(std::chrono::steady_clock::time_point t0) {
@@ -97,21 +99,21 @@ int run(int argc, char** argv) {
   CLI::App app{"Reproduces experiments 1 and 2 of Djedili et al. (free-space IK of the DCM-S-CDCR) for every "
                "solver: Table 2, Table 3, records and figures."};
   std::string experiment = "all";
-  int runs = 50, points = 11, runs_per_point = 1, population = 20, iterations = 80;
+  std::string runs_text = "50", points_text = "11", rpp_text = "1", population_text = "20", iterations_text = "80",
+              seed_text = "1";
   std::vector<std::string> solvers;
-  std::uint64_t seed = 1;
   std::string out_dir = "out/experiments";
   bool no_figures = false, quiet = false, list = false, no_warm_up = false;
   app.add_option("--experiment", experiment, "1, 2 or all")->capture_default_str();
-  app.add_option("--runs", runs, "experiment 1: solves per solver (paper: 50)")->capture_default_str();
-  app.add_option("--points", points, "experiment 2: line points t = 0..N-1 (default 11: t = 0..10)")
+  app.add_option("--runs", runs_text, "experiment 1: solves per solver (paper: 50)")->capture_default_str();
+  app.add_option("--points", points_text, "experiment 2: line points t = 0..N-1 (default 11: t = 0..10)")
       ->capture_default_str();
-  app.add_option("--runs-per-point", runs_per_point, "experiment 2: solves per point and solver")
+  app.add_option("--runs-per-point", rpp_text, "experiment 2: solves per point and solver")
       ->capture_default_str();
   app.add_option("--solvers", solvers, "comma-separated solver names (default: all)")->delimiter(',');
-  app.add_option("--seed", seed, "base seed; every solve's seed derives from it")->capture_default_str();
-  app.add_option("--population", population, "agents per solver (paper: 20)")->capture_default_str();
-  app.add_option("--iterations", iterations, "iterations per solve (paper: 80)")->capture_default_str();
+  app.add_option("--seed", seed_text, "base seed; every solve's seed derives from it")->capture_default_str();
+  app.add_option("--population", population_text, "agents per solver (paper: 20)")->capture_default_str();
+  app.add_option("--iterations", iterations_text, "iterations per solve (paper: 80)")->capture_default_str();
   app.add_option("--out-dir", out_dir, "output directory")->capture_default_str();
   app.add_flag("--no-figures", no_figures, "do not call scripts/plot_experiments.py");
   app.add_flag("--no-warm-up", no_warm_up, "do not run one unrecorded solve per solver first");
@@ -132,11 +134,18 @@ int run(int argc, char** argv) {
   experiment = lower(experiment);
   if (experiment != "1" && experiment != "2" && experiment != "all")
     throw BadInput("--experiment: must be 1, 2 or all (got '" + experiment + "')");
-  if (runs < 1) throw BadInput("--runs: must be >= 1 (got " + std::to_string(runs) + ")");
-  if (points < 1) throw BadInput("--points: must be >= 1 (got " + std::to_string(points) + ")");
-  if (runs_per_point < 1) throw BadInput("--runs-per-point: must be >= 1 (got " + std::to_string(runs_per_point) + ")");
-  if (population < 2) throw BadInput("--population: must be >= 2 (got " + std::to_string(population) + ")");
-  if (iterations < 1) throw BadInput("--iterations: must be >= 1 (got " + std::to_string(iterations) + ")");
+  // Strict numbers (no wrapping, clamping, exponents or hex). Every record is held until the
+  // end, so the counts are bounded: at most kMaxSolves solves per solver and experiment.
+  using arcik::app::parseInt;
+  const int runs = parseInt("--runs", runs_text, 1, kMaxSolves);
+  const int points = parseInt("--points", points_text, 1, kMaxSolves);
+  const int runs_per_point = parseInt("--runs-per-point", rpp_text, 1, kMaxSolves);
+  if (static_cast<long long>(points) * runs_per_point > kMaxSolves)
+    throw BadInput("--points x --runs-per-point: at most " + std::to_string(kMaxSolves) + " solves per solver (got " +
+                   std::to_string(static_cast<long long>(points) * runs_per_point) + ")");
+  const int population = parseInt("--population", population_text, 2, 1000000);
+  const int iterations = parseInt("--iterations", iterations_text, 1, 2147483647);
+  const std::uint64_t seed = arcik::app::parseUnsigned("--seed", seed_text, 0, UINT64_MAX);
   if (out_dir.empty()) throw BadInput("--out-dir: must not be empty");
   const auto known = arcik::solverNames();
   if (solvers.empty()) solvers = known;
@@ -161,6 +170,18 @@ int run(int argc, char** argv) {
   plan.runs_per_point = runs_per_point;
   plan.warm_up = !no_warm_up;
   plan.validate();
+
+  // Every output checked before the work (docs/errors.md E30-E32).
+  std::vector<arcik::OutputSpec> outputs;
+  const std::string dir_label = "--out-dir file";
+  if (experiment != "2") outputs.push_back({out_dir + "/exp1_runs.csv", dir_label});
+  if (experiment != "1") outputs.push_back({out_dir + "/exp2_points.csv", dir_label});
+  outputs.push_back({out_dir + "/results.json", dir_label});
+  outputs.push_back({out_dir + "/tables.md", dir_label});
+  if (!no_figures)
+    for (const char* f : {"fig2_time_boxplot.png", "fig2_error_boxplot.png", "fig3_line_time.png", "fig4_line_error.png"})
+      outputs.push_back({out_dir + "/" + f, dir_label});
+  arcik::app::prepareOutputs(outputs, {});
 
   const arcik::Robot robot = arcik::dcmSCdcr();
   arcik::ExperimentOutputs out;
@@ -189,13 +210,12 @@ int run(int argc, char** argv) {
   const std::string tables = arcik::markdownTables(out);
   if (out.ran1) arcik::writeFileAtomically(out_dir + "/exp1_runs.csv", arcik::experiment1Csv(robot, out.exp1));
   if (out.ran2) arcik::writeFileAtomically(out_dir + "/exp2_points.csv", arcik::experiment2Csv(robot, out.exp2));
-  arcik::writeFileAtomically(out_dir + "/results.json", arcik::resultsJson(out).dump(1) + "\n");
+  arcik::writeFileAtomically(out_dir + "/results.json", arcik::app::jsonText(arcik::resultsJson(out)) + "\n");
   arcik::writeFileAtomically(out_dir + "/tables.md", tables);
   std::cout << tables << std::flush;
   progress.note(std::string("wrote ") + (out.ran1 ? "exp1_runs.csv, " : "") + (out.ran2 ? "exp2_points.csv, " : "") +
                 "results.json, tables.md in " + out_dir);
-  if (!no_figures) makeFigures(out_dir, out.ran1, out.ran2, quiet);
-  return 0;
+  return no_figures ? 0 : makeFigures(out_dir, out.ran1, out.ran2, quiet);
 }
 
 }  // namespace

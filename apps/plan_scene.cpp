@@ -13,6 +13,7 @@
 #include <CLI/CLI.hpp>
 
 #include "app_main.hpp"
+#include "app_support.hpp"
 #include "interruption.hpp"
 #include <algorithm>
 #include <cctype>
@@ -36,6 +37,8 @@ namespace {
 
 constexpr const char* kProgram = "plan_scene";
 constexpr int kExitNoSolution = 3;
+// --runs above this is refused: every run's result (~0.5 KB) is held for the summary.
+constexpr int kMaxRuns = 1000000;
 
 using arcik::app::BadInput;
 
@@ -68,23 +71,24 @@ class Progress {
 int run(int argc, char** argv) {
   CLI::App app{"Collision-aware inverse kinematics on a scene file: solves for the scene's goal, prints a "
                "summary, writes a JSON result and a 3D figure (docs/plan_scene.md)."};
-  std::string scene_path, solver_name, out, figure;
-  std::uint64_t seed = 1;
-  int runs = 1;
-  double time_limit_s = 0.0;
+  std::string scene_path, solver_name, out, figure, seed_text, runs_text = "1", time_limit_text = "0", records_text;
   bool no_penalty = false, no_figure = false, quiet = false, require_all = false, no_plan = false;
   app.add_option("scene", scene_path, "scene file (YAML, docs/scene_format.md)")->required();
   app.add_option("--solver", solver_name, "solver name (default: the scene's, else pso_lm)");
-  CLI::Option* seed_opt = app.add_option("--seed", seed, "base seed (default: the scene's solver.seed, else 1)");
-  app.add_option("--runs", runs, "independent solves, seeds derived from the base seed")->capture_default_str();
+  CLI::Option* seed_opt = app.add_option("--seed", seed_text, "base seed, 0..2^64-1 (default: the scene's solver.seed, else 1)");
+  app.add_option("--runs", runs_text, "independent solves, seeds derived from the base seed (at most 1000000)")
+      ->capture_default_str();
+  app.add_option("--records", records_text,
+                 "per-run detail in the JSON: summary (none), runs (no backbones), full (default: full up to 1000 "
+                 "runs, else runs)");
   app.add_option("--out", out, "JSON result (default out/<scene name>.json)");
   app.add_option("--figure", figure, "PNG figure (default out/<scene name>.png)");
   app.add_flag("--no-figure", no_figure, "do not draw the figure");
   app.add_flag("--no-penalty", no_penalty,
                "solve the plain reach problem and only check the result for collisions");
   app.add_flag("--no-plan", no_plan, "skip the scene's planning section (IK only)");
-  app.add_option("--time-limit", time_limit_s,
-                 "wall-clock limit in seconds for the whole run (0 = none); then the best so far is written, "
+  app.add_option("--time-limit", time_limit_text,
+                 "wall-clock limit in seconds for the whole run, at most 1e9 (0 = none); then the best so far is written, "
                  "marked as interrupted, exit status 4")
       ->capture_default_str();
   app.add_flag("--require-all", require_all, "exit 0 only when every run succeeded (default: at least one)");
@@ -96,9 +100,14 @@ int run(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     throw BadInput(e.what());
   }
-  if (runs < 1) throw BadInput("--runs: must be >= 1 (got " + std::to_string(runs) + ")");
-  if (!std::isfinite(time_limit_s) || time_limit_s < 0.0)
-    throw BadInput("--time-limit: must be a number of seconds >= 0 (0 = none)");
+  // Strict numbers: "-1", "1e3", "0x10", overflow are refused, never wrapped or clamped.
+  const int runs = arcik::app::parseInt("--runs", runs_text, 1, kMaxRuns);
+  const bool seed_given = seed_opt->count() > 0;
+  const std::uint64_t seed = seed_given ? arcik::app::parseUnsigned("--seed", seed_text, 0, UINT64_MAX) : 1;
+  const double time_limit_s = arcik::app::parseSeconds("--time-limit", time_limit_text);
+  arcik::RecordLevel records = arcik::defaultRecordLevel(runs);
+  if (!records_text.empty() && !arcik::parseRecordLevel(records_text, records))
+    throw BadInput("--records: must be summary, runs or full (got '" + records_text.substr(0, 40) + "')");
   if (!solver_name.empty()) {
     solver_name = lower(solver_name);
     const auto known = arcik::solverNames();
@@ -115,6 +124,17 @@ int run(int argc, char** argv) {
   if (figure.empty()) figure = "out/" + stem + ".png";
 
   const bool planning = scene.planning.enabled && !no_plan;
+  // Every output checked before any work: none may replace an input, a device, a FIFO, a
+  // symlink, a directory or another output, and each must be writable (docs/errors.md E30-E32).
+  const std::string base = (std::filesystem::path(out).parent_path() / std::filesystem::path(out).stem()).string();
+  std::vector<arcik::OutputSpec> outputs{{out, "--out"}};
+  if (!no_figure) outputs.push_back({figure, "--figure"});
+  if (planning) {
+    outputs.push_back({base + "_trajectory.csv", "the trajectory CSV (from --out)"});
+    if (!no_figure) outputs.push_back({base + "_trajectory.png", "the trajectory figure (from --out)"});
+  }
+  arcik::app::prepareOutputs(outputs, arcik::app::sceneInputs(scene));
+
   if (planning) {
     // OMPL's planners draw from one process-wide generator, seeded once before any exists.
     ompl::RNG::setSeed(scene.planning.seed);
@@ -125,7 +145,7 @@ int run(int argc, char** argv) {
   const arcik::SceneSetup setup = arcik::makeSceneSetup(scene);
   arcik::SceneRunPlan plan = arcik::scenePlan(scene);
   if (!solver_name.empty()) plan.solver = solver_name;
-  if (seed_opt->count() > 0) plan.options.seed = seed;
+  if (seed_given) plan.options.seed = seed;
   plan.runs = runs;
   plan.penalize = !no_penalty;
   plan.options.stop = interruption.flag();
@@ -166,6 +186,7 @@ int run(int argc, char** argv) {
   report.runs = &results;
   report.summary = arcik::summarizeSceneRuns(results);
   report.runs_requested = runs;
+  report.records = records;
   // Whatever was found until now is the result; a stop request after this point only skips the
   // figures (the results are complete).
   report.interrupted_by = interruption.reason();
@@ -176,13 +197,22 @@ int run(int argc, char** argv) {
   report.exit_status = interrupted ? interruption.exitCode() : found ? 0 : kExitNoSolution;
   for (int i = 0; i < argc; ++i) report.command_line += (i ? " " : "") + std::string(argv[i]);
 
-  arcik::writeFileAtomically(out, arcik::sceneResultJson(report).dump(1) + "\n");
+  arcik::writeSceneResult(out, report);
   if (!quiet) {
     std::cout << arcik::sceneSummaryText(report) << std::flush;
     std::fprintf(stderr, "%s: wrote %s\n", kProgram, out.c_str());
   }
+  // A stop request while a figure is drawn: the figure is dropped, the program exits 130 / 143 / 4.
+  auto drawn = [&](const arcik::FigureOutcome& f, const std::string& png) {
+    if (f.status == arcik::FigureOutcome::Interrupted) {
+      std::fprintf(stderr, "%s: interrupted (%s) while drawing %s: figure not made; the JSON result %s is complete (exit status %d)\n",
+                   kProgram, f.reason.c_str(), png.c_str(), out.c_str(), f.exit_code);
+      return false;
+    }
+    if (f.status == arcik::FigureOutcome::Drawn && !quiet) std::fprintf(stderr, "%s: wrote %s\n", kProgram, png.c_str());
+    return true;
+  };
   if (planning) {
-    const std::string base = (std::filesystem::path(out).parent_path() / std::filesystem::path(out).stem()).string();
     arcik::writeFileAtomically(base + "_trajectory.csv", arcik::motionCsv(scene.robot, motion));
     if (!quiet) {
       std::printf("motion: %s (%s), %zu waypoints, joint-space length %.3f rad, min clearance %.3f mm, tip %.4g mm "
@@ -193,14 +223,16 @@ int run(int argc, char** argv) {
     }
     if (!no_figure && !motion.waypoints.empty() && !interruption.requested()) {
       const std::string png = base + "_trajectory.png";
-      if (arcik::drawSceneFigure(kProgram, out, png, "", quiet, "trajectory") && !quiet)
-        std::fprintf(stderr, "%s: wrote %s\n", kProgram, png.c_str());
+      const auto f = arcik::drawSceneFigure(kProgram, out, png, "", quiet, "trajectory", &interruption);
+      if (!drawn(f, png)) return f.exit_code;
     }
   }
   if (!no_figure && interruption.requested()) {
     if (!quiet) std::fprintf(stderr, "%s: stop requested: figures not drawn\n", kProgram);
-  } else if (!no_figure && arcik::drawSceneFigure(kProgram, out, figure, "", quiet, planning ? "runs" : "") && !quiet)
-    std::fprintf(stderr, "%s: wrote %s\n", kProgram, figure.c_str());
+  } else if (!no_figure) {
+    const auto f = arcik::drawSceneFigure(kProgram, out, figure, "", quiet, planning ? "runs" : "", &interruption);
+    if (!drawn(f, figure)) return f.exit_code;
+  }
   if (interrupted) {
     // Always said, even with --quiet: the exit status alone does not tell what was kept.
     std::fprintf(stderr, "%s: interrupted (%s) after %zu of %d run%s%s; the best result so far is in %s (exit status %d)\n",

@@ -8,8 +8,12 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
+#include <memory>
 #include <sstream>
 
+#include "app_support.hpp"
+#include "arcik/io/atomic_file.hpp"
 #include "arcik/kinematics/forward_kinematics.hpp"
 
 namespace arcik {
@@ -77,17 +81,11 @@ nlohmann::json summaryJson(const Summary& s) {
           {"max", s.max},     {"q1", s.q1},         {"q3", s.q3},         {"stddev", s.stddev}};
 }
 
-std::string shellQuote(const std::string& s) {
-  std::string q = "'";
-  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return q + "'";
-}
-
 std::string clearanceText(double c) { return std::isfinite(c) ? fmt("%.3f", c) + " mm" : "none"; }
 
 }  // namespace
 
-nlohmann::json runJson(const Robot& robot, const std::string& solver, const SceneRun& run) {
+nlohmann::json runJson(const Robot& robot, const std::string& solver, const SceneRun& run, bool with_backbone) {
   const CollisionAwareResult& r = run.result;
   nlohmann::json closest = nullptr;
   if (std::isfinite(r.closest.distance)) {
@@ -98,7 +96,7 @@ nlohmann::json runJson(const Robot& robot, const std::string& solver, const Scen
                {"on_robot", vec3(r.closest.on_robot)},
                {"on_other", vec3(r.closest.on_other)}};
   }
-  return {{"run", run.run},
+  nlohmann::json j = {{"run", run.run},
           {"solver", solver},
           {"seed", run.seed},
           {"status", toString(r.ik.status)},
@@ -115,8 +113,9 @@ nlohmann::json runJson(const Robot& robot, const std::string& solver, const Scen
           {"time_ms", r.ik.time_ms},
           {"evaluations", r.ik.evaluations},
           {"iterations", r.ik.iterations},
-          {"message", r.ik.message},
-          {"backbone", backbone(robot, r.ik.theta)}};
+          {"message", r.ik.message}};
+  if (with_backbone) j["backbone"] = backbone(robot, r.ik.theta);
+  return j;
 }
 
 nlohmann::json sceneGeometryJson(const Scene& scene) {
@@ -130,7 +129,30 @@ nlohmann::json sceneGeometryJson(const Scene& scene) {
   return j;
 }
 
-nlohmann::json sceneResultJson(const SceneReport& rep) {
+RecordLevel defaultRecordLevel(int runs) { return runs <= kFullRecordsUpTo ? RecordLevel::Full : RecordLevel::Runs; }
+
+const char* toString(RecordLevel level) {
+  switch (level) {
+    case RecordLevel::Summary: return "summary";
+    case RecordLevel::Runs: return "runs";
+    case RecordLevel::Full: return "full";
+  }
+  return "full";
+}
+
+bool parseRecordLevel(const std::string& text, RecordLevel& level) {
+  for (RecordLevel l : {RecordLevel::Summary, RecordLevel::Runs, RecordLevel::Full})
+    if (text == toString(l)) {
+      level = l;
+      return true;
+    }
+  return false;
+}
+
+namespace {
+
+// Everything but "runs" and "trajectory" (what writeSceneResult streams).
+nlohmann::json resultHead(const SceneReport& rep) {
   const Scene& scene = *rep.scene;
   const SceneRunPlan& plan = *rep.plan;
   const Robot& robot = scene.robot;
@@ -184,11 +206,52 @@ nlohmann::json sceneResultJson(const SceneReport& rep) {
   j["interrupted"] = !rep.interrupted_by.empty();
   j["interrupted_by"] = rep.interrupted_by.empty() ? nlohmann::json(nullptr) : nlohmann::json(rep.interrupted_by);
   j["runs_requested"] = std::max<int>(rep.runs_requested, static_cast<int>(rep.runs->size()));
-  nlohmann::json runs = nlohmann::json::array();
-  for (const SceneRun& r : *rep.runs) runs.push_back(runJson(robot, plan.solver, r));
-  j["runs"] = std::move(runs);
-  if (rep.motion) j["trajectory"] = motionJson(robot, *rep.motion);
+  j["records"] = toString(rep.records);
+  j["best"] = s.best >= 0 ? runJson(robot, plan.solver, (*rep.runs)[static_cast<std::size_t>(s.best)])
+                          : nlohmann::json(nullptr);
   return j;
+}
+
+// The record of run i at the report's level, or null when the level keeps none.
+nlohmann::json recordAt(const SceneReport& rep, std::size_t i) {
+  if (rep.records == RecordLevel::Summary) return nullptr;
+  const bool backbone = rep.records == RecordLevel::Full || static_cast<int>(i) == rep.summary.best;
+  return runJson(rep.scene->robot, rep.plan->solver, (*rep.runs)[i], backbone);
+}
+
+}  // namespace
+
+nlohmann::json sceneResultJson(const SceneReport& rep) {
+  nlohmann::json j = resultHead(rep);
+  nlohmann::json runs = nlohmann::json::array();
+  for (std::size_t i = 0; i < rep.runs->size(); ++i)
+    if (auto r = recordAt(rep, i); !r.is_null()) runs.push_back(std::move(r));
+  j["runs"] = std::move(runs);
+  if (rep.motion) j["trajectory"] = motionJson(rep.scene->robot, *rep.motion);
+  return j;
+}
+
+void writeSceneResult(const std::string& path, const SceneReport& rep) {
+  AtomicFileWriter out(path);
+  std::string head = app::jsonText(resultHead(rep), 1);  // "{\n \"key\": ...\n}"
+  head.resize(head.size() - 2);                          // drop "\n}": the runs follow
+  out.append(head);
+  out.append(",\n \"runs\": [");
+  bool first = true;
+  for (std::size_t i = 0; i < rep.runs->size(); ++i) {
+    const nlohmann::json r = recordAt(rep, i);
+    if (r.is_null()) continue;
+    out.append(first ? "\n  " : ",\n  ");
+    out.append(app::jsonText(r, -1));
+    first = false;
+  }
+  out.append(first ? "]" : "\n ]");
+  if (rep.motion) {
+    out.append(",\n \"trajectory\": ");
+    out.append(app::jsonText(motionJson(rep.scene->robot, *rep.motion), -1));
+  }
+  out.append("\n}\n");
+  out.commit();
 }
 
 SceneMotion sceneMotion(const PlanResult& plan, const Eigen::Vector3d& goal) {
@@ -353,30 +416,49 @@ std::string sceneTableRow(const std::string& label, const SceneRunSummary& s) {
   return os.str();
 }
 
-bool drawSceneFigure(const std::string& program, const std::string& json, const std::string& png,
-                     const std::string& title, bool quiet, const std::string& only) {
-  const std::string script = std::string(ARCIK_SOURCE_DIR) + "/scripts/plot_scene.py";
+FigureOutcome drawSceneFigure(const std::string& program, const std::string& json, const std::string& png,
+                              const std::string& title, bool quiet, const std::string& only,
+                              const app::Interruption* stop) {
+  FigureOutcome outcome;
+  const std::string script = app::scriptPath("plot_scene.py");
   struct stat st {};
   if (::stat(script.c_str(), &st) != 0) {
     std::fprintf(stderr, "%s: warning: figure not made: plot script %s not found\n", program.c_str(), script.c_str());
-    return false;
+    return outcome;
   }
-  const std::string python = ::access("/usr/bin/python3", X_OK) == 0 ? "/usr/bin/python3" : "python3";
-  std::string cmd = shellQuote(python) + " " + shellQuote(script) + " " + shellQuote(json) + " " + shellQuote(png);
-  if (!title.empty()) cmd += " --title " + shellQuote(title);
-  if (!only.empty()) cmd += " --only " + shellQuote(only);
-  if (quiet) cmd += " 2>/dev/null";
-  std::fflush(stdout);
-  std::fflush(stderr);
-  const int rc = std::system(cmd.c_str());
-  if (rc == -1 || !WIFEXITED(rc) || WEXITSTATUS(rc) != 0) {
-    const int code = rc != -1 && WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
-    std::fprintf(stderr, "%s: warning: figure %s not made (%s exited with %d%s); the JSON result %s is complete\n",
-                 program.c_str(), png.c_str(), python.c_str(), code,
-                 code == 127 ? ": python3 not found" : code == 3 ? ": matplotlib/numpy missing" : "", json.c_str());
-    return false;
+  // Without the program's own, catch SIGINT / SIGTERM for the drawing (and forward them).
+  std::unique_ptr<app::Interruption> local;
+  if (!stop) {
+    local = std::make_unique<app::Interruption>();
+    stop = local.get();
   }
-  return true;
+  const std::string python = app::pythonInterpreter();
+  const std::string tmp = temporaryPathFor(png, ".png");
+  std::vector<std::string> args{python, script, json, tmp};
+  if (!title.empty()) args.insert(args.end(), {"--title", title});
+  if (!only.empty()) args.insert(args.end(), {"--only", only});
+  const app::ScriptOutcome run = app::runScript(args, quiet, *stop);
+  struct stat ts {};
+  const bool made = ::lstat(tmp.c_str(), &ts) == 0 && S_ISREG(ts.st_mode) && ts.st_size > 0;
+  if (run.ok && made && !stop->requested() && ::rename(tmp.c_str(), png.c_str()) == 0) {
+    outcome.status = FigureOutcome::Drawn;
+    return outcome;
+  }
+  ::unlink(tmp.c_str());
+  if (run.interrupted || stop->requested()) {
+    outcome.status = FigureOutcome::Interrupted;
+    outcome.exit_code = run.interrupted ? run.exit_code : stop->exitCode();
+    outcome.reason = run.interrupted ? run.reason : stop->reason();
+    return outcome;
+  }
+  const int code = run.child_status;
+  std::string why = run.ok ? "it wrote no figure" : python + " " + run.reason;
+  if (!run.ok && code == 127) why += ": python3 not found";
+  if (!run.ok && code == 3) why += ": matplotlib/numpy missing";
+  if (run.ok && made) why = std::string("cannot rename it onto the figure: ") + std::strerror(errno);
+  std::fprintf(stderr, "%s: warning: figure %s not made (%s); the JSON result %s is complete\n", program.c_str(),
+               png.c_str(), why.c_str(), json.c_str());
+  return outcome;
 }
 
 }  // namespace arcik

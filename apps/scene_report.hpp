@@ -10,6 +10,7 @@
 
 #include "arcik/analysis/scene_runs.hpp"
 #include "arcik/io/scene.hpp"
+#include "interruption.hpp"
 
 namespace arcik {
 
@@ -40,6 +41,16 @@ nlohmann::json motionJson(const Robot& robot, const SceneMotion& motion, int sna
 // CSV, one time-ordered waypoint a line: index, s (path parameter in [0, 1]), theta..., tip.
 std::string motionCsv(const Robot& robot, const SceneMotion& motion);
 
+// How much of every run the result file holds (--records): Summary none (the best run's record
+// is always in "best"), Runs every record without its backbone, Full every record with it.
+enum class RecordLevel { Summary, Runs, Full };
+// The default: Full up to kFullRecordsUpTo runs (about 6 KB a run), Runs above.
+constexpr int kFullRecordsUpTo = 1000;
+RecordLevel defaultRecordLevel(int runs);
+const char* toString(RecordLevel level);
+// "summary", "runs", "full"; false for anything else.
+bool parseRecordLevel(const std::string& text, RecordLevel& level);
+
 // Everything plan_scene writes about one batch of runs.
 struct SceneReport {
   const Scene* scene = nullptr;
@@ -54,16 +65,20 @@ struct SceneReport {
   // Why the work stopped early ("SIGINT", "SIGTERM", "time limit"), "" when it ran to the end.
   std::string interrupted_by;
   int runs_requested = 0;    // --runs (the JSON's runs[] may be shorter when interrupted)
+  RecordLevel records = RecordLevel::Full;
 };
 
 // One JSON record of a run: theta, tip, error_mm, collision_free, clearance_mm (null when
 // infinite), closest, time_ms, evaluations, iterations, objective, solver, seed, status,
-// success, within_tolerance, message, backbone.
-nlohmann::json runJson(const Robot& robot, const std::string& solver, const SceneRun& run);
+// success, within_tolerance, message, backbone (when `with_backbone`).
+nlohmann::json runJson(const Robot& robot, const std::string& solver, const SceneRun& run, bool with_backbone = true);
 // The scene's goal, obstacles (with poses, for the figure) and start backbone.
 nlohmann::json sceneGeometryJson(const Scene& scene);
-// The whole result file.
+// The whole result file as one value (small batches; tests).
 nlohmann::json sceneResultJson(const SceneReport& report);
+// The same, streamed to `path` atomically one run record at a time (never one value holding
+// every run): complete or not there at all. Invalid UTF-8 in strings becomes U+FFFD.
+void writeSceneResult(const std::string& path, const SceneReport& report);
 
 // A few lines for a terminal: one line per run when there are at most `per_run_limit` runs,
 // then the summary.
@@ -74,10 +89,23 @@ std::string sceneSummaryText(const SceneReport& report, int per_run_limit = 10);
 std::string sceneTableHeader();
 std::string sceneTableRow(const std::string& label, const SceneRunSummary& s);
 
+// How drawing a figure ended. Interrupted: a stop request (SIGINT, SIGTERM, time limit) while
+// the script ran, or the script ended by or for SIGINT / SIGTERM; `exit_code` is then what the
+// program exits with (130, 143, 4) and `reason` says why.
+struct FigureOutcome {
+  enum Status { Drawn, NotMade, Interrupted } status = NotMade;
+  int exit_code = 0;
+  std::string reason;
+};
+
 // Draws `png` from `json` with scripts/plot_scene.py (/usr/bin/python3, else python3 on PATH).
-// Returns false and prints a warning on stderr (prefixed with `program`) when it could not.
-// `only`: "" (everything), "runs" or "trajectory" (plot_scene.py --only).
-bool drawSceneFigure(const std::string& program, const std::string& json, const std::string& png,
-                     const std::string& title, bool quiet, const std::string& only = "");
+// The script writes a temporary of ours beside `png`, renamed onto it only when the script
+// succeeded and was not interrupted; otherwise it is removed and `png` stays as it was.
+// Prints a warning on stderr (prefixed with `program`) when the figure could not be made.
+// `only`: "" (everything), "runs" or "trajectory" (plot_scene.py --only). `stop`: the program's
+// Interruption; without one, SIGINT / SIGTERM are caught for the time of the drawing.
+FigureOutcome drawSceneFigure(const std::string& program, const std::string& json, const std::string& png,
+                              const std::string& title, bool quiet, const std::string& only = "",
+                              const app::Interruption* stop = nullptr);
 
 }  // namespace arcik

@@ -13,6 +13,7 @@
 #include <CLI/CLI.hpp>
 
 #include "app_main.hpp"
+#include "app_support.hpp"
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
@@ -49,10 +50,10 @@ std::string f3(double v) {
 int run(int argc, char** argv) {
   CLI::App app{"Experiment 2 as a motion among obstacles: independent vs closest-to-previous IK."};
   std::string scene_path = std::string(ARCIK_SOURCE_DIR) + "/scenes/paper_line.yaml", out_dir = "out/trajectory";
-  int seeds = 10;
+  std::string seeds_text = "10";
   bool quiet = false, no_figures = false;
   app.add_option("--scene", scene_path, "scene with a planning section and waypoints")->capture_default_str();
-  app.add_option("--seeds", seeds, "trajectories per mode (IK seeds 1..N)")->capture_default_str();
+  app.add_option("--seeds", seeds_text, "trajectories per mode (IK seeds 1..N, at most 10000)")->capture_default_str();
   app.add_option("--out-dir", out_dir, "output directory")->capture_default_str();
   app.add_flag("--quiet", quiet, "no progress on stderr");
   app.add_flag("--no-figures", no_figures, "do not draw the figures");
@@ -64,15 +65,20 @@ int run(int argc, char** argv) {
     std::fprintf(stderr, "%s: error: %s\n", kProgram, e.what());
     return 2;
   }
-  if (seeds < 1) {
-    std::fprintf(stderr, "%s: error: --seeds: must be >= 1 (got %d)\n", kProgram, seeds);
-    return 2;
-  }
+  const int seeds = arcik::app::parseInt("--seeds", seeds_text, 1, 10000);
+  if (out_dir.empty()) throw arcik::app::BadInput("--out-dir: must not be empty");
   const arcik::Scene scene = arcik::loadScene(scene_path);
   if (!scene.planning.enabled || scene.planning.waypoints.empty()) {
     std::fprintf(stderr, "%s: error: %s: needs a planning section with waypoints\n", kProgram, scene_path.c_str());
     return 2;
   }
+  // Every output checked before the work (docs/errors.md E30-E32).
+  std::vector<arcik::OutputSpec> outputs{{out_dir + "/table.md", "--out-dir file"}};
+  for (const char* n : {"independent", "closest"}) {
+    outputs.push_back({out_dir + "/" + n + ".json", "--out-dir file"});
+    if (!no_figures) outputs.push_back({out_dir + "/" + n + ".png", "--out-dir file"});
+  }
+  arcik::app::prepareOutputs(outputs, arcik::app::sceneInputs(scene));
   ompl::RNG::setSeed(scene.planning.seed);
   ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
   auto world = std::make_shared<arcik::CollisionWorld>(scene.obstacles);
@@ -140,10 +146,17 @@ int run(int argc, char** argv) {
     j["runs"] = nlohmann::json::array();
     j["trajectory"] = arcik::motionJson(scene.robot, modes[static_cast<std::size_t>(m)].first, 11);
     const std::string json = out_dir + "/" + names[m] + ".json";
-    arcik::writeFileAtomically(json, j.dump(1) + "\n");
-    if (!no_figures)
-      arcik::drawSceneFigure(kProgram, json, out_dir + "/" + names[m] + ".png",
-                             modes[static_cast<std::size_t>(m)].label + " (seed 1)", quiet, "trajectory");
+    arcik::writeFileAtomically(json, arcik::app::jsonText(j) + "\n");
+    if (!no_figures) {
+      const std::string png = out_dir + "/" + names[m] + ".png";
+      const arcik::FigureOutcome f = arcik::drawSceneFigure(
+          kProgram, json, png, modes[static_cast<std::size_t>(m)].label + " (seed 1)", quiet, "trajectory");
+      if (f.status == arcik::FigureOutcome::Interrupted) {
+        std::fprintf(stderr, "%s: interrupted (%s) while drawing %s: figure not made (exit status %d)\n", kProgram,
+                     f.reason.c_str(), png.c_str(), f.exit_code);
+        return f.exit_code;
+      }
+    }
   }
   if (!quiet) std::fprintf(stderr, "%s: wrote table.md, independent/closest .json and .png in %s\n", kProgram, out_dir.c_str());
   return modes[0].successes == modes[0].runs && modes[1].successes == modes[1].runs ? 0 : 3;

@@ -82,6 +82,14 @@ if(TARGET plan_scene)
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/apps/check_interrupt.sh $<TARGET_FILE:plan_scene>
                    ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/plan_scene_interrupt)
   set_tests_properties(plan_scene_interrupt PROPERTIES LABELS apps TIMEOUT 120)
+  # Every program's outputs (docs/errors.md E30-E36): refused before the work, stale temporaries,
+  # a stop during the figure (a fake slow plotter), Latin-1 names, strict numbers, --records.
+  if(TARGET paper_experiments AND TARGET confined_experiment AND TARGET trajectory_experiment AND TARGET arcik_bench)
+    add_test(NAME apps_outputs
+             COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/apps/check_outputs.sh $<TARGET_FILE_DIR:plan_scene>
+                     ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/apps_outputs)
+    set_tests_properties(apps_outputs PROPERTIES LABELS apps TIMEOUT 600)
+  endif()
 endif()
 if(TARGET confined_experiment)
   add_test(NAME confined_experiment_smoke

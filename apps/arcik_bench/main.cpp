@@ -15,6 +15,8 @@
 #include "arcik/errors.hpp"
 #include "arcik/io/atomic_file.hpp"
 #include "arcik/kinematics/forward_kinematics.hpp"
+#include "app_main.hpp"
+#include "app_support.hpp"
 #include "sections.hpp"
 
 namespace arcik::bench {
@@ -88,17 +90,31 @@ void emit(const std::string& text) {
 
 int main(int argc, char** argv) {
   using namespace arcik::bench;
-  CLI::App app{"arcik performance benchmarks (docs/performance.md)"};
-  bool smoke = false;
-  std::string out, json, only;
-  std::uint64_t seed = 2024;
-  app.add_flag("--smoke", smoke, "a few iterations of every section, to check the program works");
-  app.add_option("--out", out, "also write the markdown report to this file");
-  app.add_option("--json", json, "also write the figures as JSON to this file (for scripts/plot_bench.py)");
-  app.add_option("--only", only, "comma-separated sections to run (fk, pagmo, solvers, random, collision, threads)");
-  app.add_option("--seed", seed, "seed of the random configurations and targets");
-  CLI11_PARSE(app, argc, argv);
-  try {
+  return arcik::app::guardedMain("arcik_bench", [&] {
+    CLI::App app{"arcik performance benchmarks (docs/performance.md)"};
+    bool smoke = false;
+    std::string out, json, only, seed_text = "2024";
+    app.add_flag("--smoke", smoke, "a few iterations of every section, to check the program works");
+    app.add_option("--out", out, "also write the markdown report to this file");
+    app.add_option("--json", json, "also write the figures as JSON to this file (for scripts/plot_bench.py)");
+    app.add_option("--only", only, "comma-separated sections to run (fk, pagmo, solvers, random, collision, threads)");
+    app.add_option("--seed", seed_text, "seed of the random configurations and targets, 0..2^64-1")->capture_default_str();
+    try {
+      app.parse(argc, argv);
+    } catch (const CLI::CallForHelp& e) {
+      return app.exit(e);
+    } catch (const CLI::ParseError& e) {
+      throw arcik::app::BadInput(e.what());
+    }
+    const std::uint64_t seed = arcik::app::parseUnsigned("--seed", seed_text, 0, UINT64_MAX);
+    // Both outputs checked before the (minutes of) work (docs/errors.md E30-E32).
+    std::vector<arcik::OutputSpec> outputs;
+    if (!out.empty()) outputs.push_back({out, "--out"});
+    if (!json.empty()) outputs.push_back({json, "--json"});
+    if (app.count("--out") && out.empty()) outputs.push_back({out, "--out"});
+    if (app.count("--json") && json.empty()) outputs.push_back({json, "--json"});
+    arcik::app::prepareOutputs(outputs, {});
+
     Context ctx;
     ctx.smoke = smoke;
     ctx.seed = seed;
@@ -122,11 +138,8 @@ int main(int argc, char** argv) {
       doc["date"] = utcDate();
       for (const auto& target : ctx.targets)
         doc["targets"].push_back({{"target", target.what}, {"measured", target.measured}, {"met", target.met}});
-      arcik::writeFileAtomically(json, doc.dump(2) + "\n");
+      arcik::writeFileAtomically(json, arcik::app::jsonText(doc, 2) + "\n");
     }
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "arcik_bench: error: %s\n", e.what());
-    return 1;
-  }
-  return 0;
+    return 0;
+  });
 }

@@ -155,7 +155,10 @@ if(EXISTS ${bad_out})
   message(FATAL_ERROR "bad input wrote ${bad_out}")
 endif()
 
-# 5. An output that cannot be written: exit 1.
+# 5. An output that cannot be written: refused before the work, exit 2 (docs/errors.md E31).
 file(WRITE ${DIR}/not_a_dir "")
-run_plan(1 ${SOURCE}/scenes/paper_confined.yaml --out ${DIR}/not_a_dir/x.json --no-figure --quiet)
-message(STATUS "plan_scene: exit codes 0, 3, 2, 1 and the JSON records as documented")
+run_plan(2 ${SOURCE}/scenes/paper_confined.yaml --out ${DIR}/not_a_dir/x.json --no-figure --quiet)
+if(NOT last_err MATCHES "^plan_scene: error: --out '[^\n]*not_a_dir/x\\.json': '[^\n]*not_a_dir' is not a directory\n$")
+  message(FATAL_ERROR "unwritable --out: stderr is not the one expected line: '${last_err}'")
+endif()
+message(STATUS "plan_scene: exit codes 0, 3, 2 and the JSON records as documented")

@@ -1,0 +1,158 @@
+#include "app_support.hpp"
+
+#include <fcntl.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <chrono>
+#include <cmath>
+#include <cstdlib>
+#include <cstring>
+#include <limits>
+#include <thread>
+
+#include "app_main.hpp"
+
+namespace arcik::app {
+
+namespace {
+
+std::string shown(const std::string& text) {
+  // Echo at most 40 bytes of what the user typed.
+  return "'" + (text.size() > 40 ? text.substr(0, 40) + "..." : text) + "'";
+}
+
+}  // namespace
+
+std::uint64_t parseUnsigned(const std::string& option, const std::string& text, std::uint64_t min, std::uint64_t max) {
+  const std::string range = "[" + std::to_string(min) + ", " + std::to_string(max) + "]";
+  const bool negative = !text.empty() && text[0] == '-';
+  const std::string digits = negative ? text.substr(1) : text;
+  bool ok = !digits.empty();
+  for (char c : digits) ok = ok && c >= '0' && c <= '9';
+  if (!ok) throw BadInput(option + ": must be a whole number in " + range + " written in decimal digits (got " + shown(text) + ")");
+  if (negative) {
+    if (digits.find_first_not_of('0') == std::string::npos && min == 0) return 0;  // "-0"
+    throw BadInput(option + ": must be in " + range + " (got " + shown(text) + ")");
+  }
+  errno = 0;
+  const unsigned long long v = std::strtoull(digits.c_str(), nullptr, 10);
+  if (errno == ERANGE || v > max || v < min)
+    throw BadInput(option + ": must be in " + range + " (got " + shown(text) + ")");
+  return static_cast<std::uint64_t>(v);
+}
+
+int parseInt(const std::string& option, const std::string& text, int min, int max) {
+  if (min < 0) throw std::logic_error("parseInt: negative minimum");
+  return static_cast<int>(parseUnsigned(option, text, static_cast<std::uint64_t>(min), static_cast<std::uint64_t>(max)));
+}
+
+double parseSeconds(const std::string& option, const std::string& text) {
+  const std::string what = option + ": must be a number of seconds in [0, 1e9] (0 = no limit)";
+  if (text.empty() || std::isspace(static_cast<unsigned char>(text[0]))) throw BadInput(what + " (got " + shown(text) + ")");
+  errno = 0;
+  char* end = nullptr;
+  const double v = std::strtod(text.c_str(), &end);
+  if (end == text.c_str() || *end != '\0' || !std::isfinite(v) || v < 0.0)
+    throw BadInput(what + " (got " + shown(text) + ")");
+  if (v > kMaxTimeLimitS) throw BadInput(what + "; " + shown(text) + " is above the maximum (give 0 for no limit)");
+  if (errno == ERANGE && v < 1e-300) throw BadInput(what + "; " + shown(text) + " is too small to represent");
+  return v;
+}
+
+std::vector<std::string> sceneInputs(const Scene& scene) {
+  std::vector<std::string> in{scene.path};
+  for (const SceneMeshFile& m : scene.meshes) in.push_back(m.path);
+  return in;
+}
+
+void prepareOutputs(const std::vector<OutputSpec>& outputs, const std::vector<std::string>& inputs) {
+  checkOutputs(outputs, inputs);
+  for (const OutputSpec& o : outputs) removeStaleTemporaries(o.path);
+}
+
+std::string jsonText(const nlohmann::json& j, int indent) {
+  return j.dump(indent, ' ', false, nlohmann::json::error_handler_t::replace);
+}
+
+std::string pythonInterpreter() { return ::access("/usr/bin/python3", X_OK) == 0 ? "/usr/bin/python3" : "python3"; }
+
+std::string scriptPath(const std::string& name) {
+  const char* dir = std::getenv("ARCIK_SCRIPTS_DIR");
+  return std::string(dir && *dir ? dir : ARCIK_SOURCE_DIR "/scripts") + "/" + name;
+}
+
+ScriptOutcome runScript(const std::vector<std::string>& args, bool quiet, const Interruption& stop) {
+  ScriptOutcome out;
+  std::vector<char*> argv;
+  for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+  argv.push_back(nullptr);
+  std::fflush(stdout);
+  std::fflush(stderr);
+  const pid_t pid = ::fork();
+  if (pid < 0) {
+    out.reason = std::string("cannot start it: ") + std::strerror(errno);
+    out.child_status = -1;
+    return out;
+  }
+  if (pid == 0) {
+    if (quiet) {
+      const int null = ::open("/dev/null", O_WRONLY);
+      if (null >= 0) ::dup2(null, 2);
+    }
+    ::execvp(argv[0], argv.data());
+    _exit(127);
+  }
+  using Clock = std::chrono::steady_clock;
+  Clock::time_point seen{}, forwarded{};
+  bool stop_seen = false, sent = false, killed = false;
+  int status = 0;
+  while (true) {
+    const pid_t r = ::waitpid(pid, &status, WNOHANG);
+    if (r == pid) break;
+    if (r < 0 && errno != EINTR) {
+      status = -1;
+      break;
+    }
+    const auto now = Clock::now();
+    if (!stop_seen && stop.requested()) {
+      stop_seen = true;
+      seen = now;
+    }
+    // The terminal's Ctrl-C reaches the child too: give it 0.5 s before sending a second one.
+    if (stop_seen && !sent && now - seen > std::chrono::milliseconds(500)) {
+      ::kill(pid, stop.reason() == "SIGINT" ? SIGINT : SIGTERM);
+      sent = true;
+      forwarded = now;
+    }
+    if (sent && !killed && now - forwarded > std::chrono::seconds(5)) {
+      ::kill(pid, SIGKILL);
+      killed = true;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(stop_seen ? 5 : 20));
+  }
+  const bool exited = status != -1 && WIFEXITED(status);
+  const bool signaled = status != -1 && WIFSIGNALED(status);
+  out.child_status = exited ? WEXITSTATUS(status) : -1;
+  if (stop.requested()) {
+    out.interrupted = true;
+    out.exit_code = stop.exitCode();
+    out.reason = stop.reason();
+  } else if ((exited && (out.child_status == 130 || out.child_status == 143)) ||
+             (signaled && (WTERMSIG(status) == SIGINT || WTERMSIG(status) == SIGTERM))) {
+    const bool term = exited ? out.child_status == 143 : WTERMSIG(status) == SIGTERM;
+    out.interrupted = true;
+    out.exit_code = term ? 143 : 130;
+    out.reason = term ? "SIGTERM" : "SIGINT";
+  } else if (exited && out.child_status == 0) {
+    out.ok = true;
+  } else {
+    out.reason = exited ? "exited with " + std::to_string(out.child_status)
+                        : signaled ? std::string("killed by signal ") + std::to_string(WTERMSIG(status)) : "lost";
+  }
+  return out;
+}
+
+}  // namespace arcik::app
