@@ -5,7 +5,8 @@
 //
 // One Interruption per process (it owns the signal dispositions). The first signal asks to stop
 // and restores the default action, so a second Ctrl-C ends the program at once (outputs are
-// written atomically, so even then no half-written file is left).
+// written atomically, so even then no output is half-written; its temporary, if any, is removed
+// by the next run of that output: removeStaleTemporaries).
 
 #include <atomic>
 #include <condition_variable>

@@ -5,8 +5,9 @@
 #   E32 stale temporaries of killed runs are removed on the next run
 #   E33 Ctrl-C / SIGTERM while a figure is drawn: exit 130 / 143, one line, no partial PNG
 #   E34 invalid UTF-8 (a Latin-1 scene file name) still gives valid JSON
-#   E35 integers and seconds on the command line: refused, never wrapped or clamped
-#   E36 --runs beyond the documented maximum refused; --records summary|runs|full
+#   E35 integers on the command line: refused, never wrapped or clamped
+#   E36 seconds on the command line (--time-limit 1e18, nan, 1e-400): refused, not the opposite
+#   E37 --runs beyond the documented maximum refused; --records summary|runs|full
 # BIN holds the programs (plan_scene, paper_experiments, confined_experiment,
 # trajectory_experiment, arcik_bench).
 set -u
@@ -97,7 +98,7 @@ refused confined_experiment --scene "$TINY" --out-dir w/a_file/sub --runs 100000
 refused trajectory_experiment --out-dir w/a_file --no-figures --quiet
 refused arcik_bench --out w/a_dir
 
-echo "E35: integers and seconds on the command line"
+echo "E35: integers on the command line"
 for v in -1 18446744073709551616 99999999999999999999999 1e3 0x10 " 5" "5 " "" +5 1.5 abc; do
   refused plan_scene w/scene.yaml --seed "$v" --no-figure --out w/n.json
   refused arcik_bench --seed "$v" --smoke
@@ -112,6 +113,7 @@ for v in -1 0 4294967297 1e3 0x10 " 5" 2147483648; do
   refused confined_experiment --scene "$TINY" --runs "$v" --out-dir ce3 --no-figures --quiet
   refused trajectory_experiment --seeds "$v" --out-dir te3 --no-figures --quiet
 done
+echo "E36: seconds on the command line"
 for v in 1e18 1e308 inf nan -1 -0.5 1e-400 " 1" "2s" ""; do
   refused plan_scene w/scene.yaml --time-limit "$v" --no-figure --out w/n.json
 done
@@ -123,7 +125,7 @@ done
 $PY -c "import json,sys; j=json.load(open(sys.argv[1])); assert j['seed']==18446744073709551615 and not j['interrupted'] and len(j['runs'])==3" w/max.json ||
   fail "--seed 2^64-1: wrong result"
 
-echo "E36: --runs limits and --records"
+echo "E37: --runs limits and --records"
 refused plan_scene w/scene.yaml --runs 1000000000 --no-figure --out w/n.json
 refused plan_scene w/scene.yaml --runs 1000001 --no-figure --out w/n.json
 refused confined_experiment --scene "$TINY" --runs 1000000000 --out-dir ce3 --no-figures --quiet
