@@ -10,6 +10,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
+#include <filesystem>
 #include <limits>
 #include <thread>
 
@@ -69,7 +70,11 @@ std::vector<std::string> sceneInputs(const Scene& scene) {
 }
 
 void prepareOutputs(const std::vector<OutputSpec>& outputs, const std::vector<std::string>& inputs) {
-  checkOutputs(outputs, inputs);
+  std::vector<std::string> all = inputs;
+  std::error_code ec;
+  const std::string self = std::filesystem::read_symlink("/proc/self/exe", ec).string();
+  all.push_back(ec ? "/proc/self/exe" : self);  // the running program itself
+  checkOutputs(outputs, all);
   for (const OutputSpec& o : outputs) removeStaleTemporaries(o.path);
 }
 

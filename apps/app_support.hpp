@@ -29,7 +29,8 @@ double parseSeconds(const std::string& option, const std::string& text);
 // The scene file and its meshes: outputs must never replace them.
 std::vector<std::string> sceneInputs(const Scene& scene);
 
-// arcik::checkOutputs (OutputPathError, exit 2) and then removes stale temporaries of ours
+// arcik::checkOutputs (OutputPathError, exit 2), with the running program as one more input,
+// and then removes stale temporaries of ours
 // (killed runs) beside each output. Call before any work.
 void prepareOutputs(const std::vector<OutputSpec>& outputs, const std::vector<std::string>& inputs);
 

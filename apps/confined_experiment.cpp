@@ -88,7 +88,9 @@ int run(int argc, char** argv) {
     if (!no_figures && *c.figure) outputs.push_back({out_dir + "/" + c.figure + ".png", "--out-dir file"});
   }
   outputs.push_back({out_dir + "/table.md", "--out-dir file"});
-  arcik::app::prepareOutputs(outputs, arcik::app::sceneInputs(scene));
+  std::vector<std::string> inputs = arcik::app::sceneInputs(scene);
+  inputs.push_back(arcik::app::scriptPath("plot_scene.py"));
+  arcik::app::prepareOutputs(outputs, inputs);
   const arcik::SceneSetup setup = arcik::makeSceneSetup(scene);
   std::string command_line;
   for (int i = 0; i < argc; ++i) command_line += (i ? " " : "") + std::string(argv[i]);

@@ -181,7 +181,7 @@ int run(int argc, char** argv) {
   if (!no_figures)
     for (const char* f : {"fig2_time_boxplot.png", "fig2_error_boxplot.png", "fig3_line_time.png", "fig4_line_error.png"})
       outputs.push_back({out_dir + "/" + f, dir_label});
-  arcik::app::prepareOutputs(outputs, {});
+  arcik::app::prepareOutputs(outputs, {arcik::app::scriptPath("plot_experiments.py")});
 
   const arcik::Robot robot = arcik::dcmSCdcr();
   arcik::ExperimentOutputs out;

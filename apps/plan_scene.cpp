@@ -133,7 +133,9 @@ int run(int argc, char** argv) {
     outputs.push_back({base + "_trajectory.csv", "the trajectory CSV (from --out)"});
     if (!no_figure) outputs.push_back({base + "_trajectory.png", "the trajectory figure (from --out)"});
   }
-  arcik::app::prepareOutputs(outputs, arcik::app::sceneInputs(scene));
+  std::vector<std::string> inputs = arcik::app::sceneInputs(scene);
+  inputs.push_back(arcik::app::scriptPath("plot_scene.py"));
+  arcik::app::prepareOutputs(outputs, inputs);
 
   if (planning) {
     // OMPL's planners draw from one process-wide generator, seeded once before any exists.

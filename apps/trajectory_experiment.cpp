@@ -78,7 +78,9 @@ int run(int argc, char** argv) {
     outputs.push_back({out_dir + "/" + n + ".json", "--out-dir file"});
     if (!no_figures) outputs.push_back({out_dir + "/" + n + ".png", "--out-dir file"});
   }
-  arcik::app::prepareOutputs(outputs, arcik::app::sceneInputs(scene));
+  std::vector<std::string> inputs = arcik::app::sceneInputs(scene);
+  inputs.push_back(arcik::app::scriptPath("plot_scene.py"));
+  arcik::app::prepareOutputs(outputs, inputs);
   ompl::RNG::setSeed(scene.planning.seed);
   ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
   auto world = std::make_shared<arcik::CollisionWorld>(scene.obstacles);

@@ -21,7 +21,8 @@ fail() { echo "check_outputs: FAILED: $*" >&2; exit 1; }
 TINY=$SOURCE/tests/scenes/outputs/tiny.yaml
 SHAPES=$SOURCE/scenes/example_all_shapes.yaml        # has a mesh (meshes/cube20.stl)
 CONFINED=$SOURCE/scenes/paper_confined.yaml           # has a planning section
-export ARCIK_SCRIPTS_DIR=$SOURCE/tests/apps/fake_plot  # a slow fake plotter, never the real one
+cp -r "$SOURCE/tests/apps/fake_plot" "$DIR/fake_plot"
+export ARCIK_SCRIPTS_DIR=$DIR/fake_plot  # a slow fake plotter (a copy), never the real one
 
 # refused PROGRAM ARGS...: exit 2 within 3 s, exactly one "<program>: error: " line, no stdout.
 refused() {
@@ -56,6 +57,9 @@ done
 [ -p w/fifo.json ] || fail "the FIFO was replaced"
 [ -e w/nosuch ] && fail "w/nosuch/ was created by a refused run"
 refused plan_scene w/shapes.yaml --out w/meshes/cube20.stl --no-figure            # a mesh of the scene
+ln "$BIN/plan_scene" w/program                                                   # the program itself
+refused plan_scene w/scene.yaml --out w/program --no-figure
+refused plan_scene w/scene.yaml --out w/r.json --figure "$ARCIK_SCRIPTS_DIR/plot_scene.py"  # its plotter
 refused plan_scene w/scene.yaml --out w/r.json --figure w/r.json                 # two outputs, one file
 refused plan_scene w/scene.yaml --out w/r.json --figure ./w/../w/r.json
 refused plan_scene w/scene.yaml --out w/r.json --figure w/scene.yaml
