@@ -5,7 +5,8 @@
 //
 // One Interruption per process (it owns the signal dispositions). The first signal asks to stop
 // and restores the default action, so a second Ctrl-C ends the program at once (outputs are
-// written atomically, so even then no half-written file is left).
+// written atomically, so even then no output is half-written; its temporary, if any, is removed
+// by the next run of that output: removeStaleTemporaries).
 
 #include <atomic>
 #include <condition_variable>
@@ -20,7 +21,8 @@ constexpr int kExitTimeLimit = 4;  // --time-limit reached; 128 + signal number 
 class Interruption {
  public:
   // Installs the SIGINT / SIGTERM handlers; time_limit_s > 0 also starts a watchdog thread that
-  // requests the stop when that much wall time has passed. Throws if another one exists.
+  // requests the stop when that much wall time has passed (above 1e9 s: no limit, the clock
+  // cannot count that far). Throws if another one exists.
   explicit Interruption(double time_limit_s = 0.0);
   ~Interruption();  // restores the previous handlers, stops and joins the watchdog
   Interruption(const Interruption&) = delete;
