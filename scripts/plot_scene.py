@@ -327,7 +327,7 @@ def cluster_mesh(verts, tris, budget):
         of_vertex, t = attempt(cells)
         if len(t) <= budget or cells <= 2:
             break
-        cells = max(2, int(cells * 0.85))
+        cells = max(2, min(cells - 1, int(cells * max(0.5, 0.95 * np.sqrt(budget / len(t))))))
     if len(t) > budget:  # a pathological mesh: keep every k-th triangle
         t = t[:: -(-len(t) // budget)]
     count = np.bincount(of_vertex)
@@ -449,6 +449,14 @@ def interest_points(data, runs):
 
 
 def main():
+    args, data = arguments_and_data()
+    try:
+        return draw(args, data)
+    except (KeyError, TypeError, ValueError, IndexError, AttributeError) as exc:  # a hand-made or foreign file
+        fail(f"{args.result}: not a plan_scene result ({type(exc).__name__}: {exc})")
+
+
+def arguments_and_data():
     ap = argparse.ArgumentParser(prog=PROG, description=__doc__.splitlines()[0])
     ap.add_argument("result")
     ap.add_argument("out")
@@ -463,8 +471,10 @@ def main():
         fail(f"cannot write {exc}")
     if out == os.path.realpath(args.result):
         fail(f"the figure {args.out} would replace its input {args.result}", 2)
-    data = load_result(args.result)
+    return args, load_result(args.result)
 
+
+def draw(args, data):
     if args.only == "runs":
         data.pop("trajectory", None)
     elif args.only == "trajectory":
