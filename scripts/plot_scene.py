@@ -165,7 +165,7 @@ def load_result(path):
     try:
         try:
             data = _read_fast(path)
-        except (_NotFast, ValueError):
+        except (_NotFast, ValueError, IndexError):
             with open(path, encoding="utf-8") as f:  # anything unusual: the plain (slow) way
                 data = json.load(f)
     except (OSError, ValueError) as exc:
