@@ -69,6 +69,7 @@ RUNS_MAX = 200             # backbones of runs drawn
 
 _BIG_ARRAY = re.compile(rb'"(vertices|triangles|backbone)"\s*:\s*\[')
 _ARRAY_END = re.compile(rb'\]\s*\]')   # the last row's ']' and the array's own
+_SPACE = re.compile(rb'\s*')
 _PLACEHOLDER = "\x00arcik array "
 _CHUNK = 1 << 22
 
@@ -115,7 +116,7 @@ def _read_fast(path):
                         + str(len(arrays)).encode() + b'"')
             buf, parts = buf[m.end():], []
             while True:  # inside the array: whole rows at a time
-                s = len(buf) - len(buf.lstrip())
+                s = _SPACE.match(buf).end()
                 if s == len(buf) and not eof:
                     buf, eof = more(buf)
                     continue
