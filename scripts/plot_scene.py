@@ -270,7 +270,8 @@ def coarse_polygons(o, m=COARSE_SEGMENTS):
         parts = [_grid_quads(rad * np.cos(a), rad * np.sin(a), h)]
         if kind == "capsule":
             for sign in (1, -1):
-                uu, vv = np.meshgrid(np.linspace(0, 2 * np.pi, m + 1), np.linspace(0, np.pi / 2, max(2, m // 4 + 1)))
+                uu, vv = np.meshgrid(np.linspace(0, 2 * np.pi, m + 1),
+                                     np.linspace(0, np.pi / 2, max(2, m // 4 + 1)))
                 parts.append(_grid_quads(rad * np.cos(uu) * np.sin(vv), rad * np.sin(uu) * np.sin(vv),
                                          sign * (half + rad * np.cos(vv))))
         else:
@@ -453,7 +454,7 @@ def main():
     args, data = arguments_and_data()
     try:
         return draw(args, data)
-    except (KeyError, TypeError, ValueError, IndexError, AttributeError) as exc:  # a hand-made or foreign file
+    except (KeyError, TypeError, ValueError, IndexError, AttributeError) as exc:  # a hand-made file
         fail(f"{args.result}: not a plan_scene result ({type(exc).__name__}: {exc})")
 
 
