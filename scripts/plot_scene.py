@@ -69,6 +69,7 @@ RUNS_MAX = 200             # backbones of runs drawn
 
 _BIG_ARRAY = re.compile(rb'"(vertices|triangles|backbone)"\s*:\s*\[')
 _ARRAY_END = re.compile(rb'\]\s*\]')   # the last row's ']' and the array's own
+_SPACE = re.compile(rb'\s*')
 _PLACEHOLDER = "\x00arcik array "
 _CHUNK = 1 << 22
 
@@ -115,7 +116,7 @@ def _read_fast(path):
                         + str(len(arrays)).encode() + b'"')
             buf, parts = buf[m.end():], []
             while True:  # inside the array: whole rows at a time
-                s = len(buf) - len(buf.lstrip())
+                s = _SPACE.match(buf).end()
                 if s == len(buf) and not eof:
                     buf, eof = more(buf)
                     continue
@@ -165,7 +166,7 @@ def load_result(path):
     try:
         try:
             data = _read_fast(path)
-        except (_NotFast, ValueError):
+        except (_NotFast, ValueError, IndexError):
             with open(path, encoding="utf-8") as f:  # anything unusual: the plain (slow) way
                 data = json.load(f)
     except (OSError, ValueError) as exc:
@@ -269,7 +270,8 @@ def coarse_polygons(o, m=COARSE_SEGMENTS):
         parts = [_grid_quads(rad * np.cos(a), rad * np.sin(a), h)]
         if kind == "capsule":
             for sign in (1, -1):
-                uu, vv = np.meshgrid(np.linspace(0, 2 * np.pi, m + 1), np.linspace(0, np.pi / 2, max(2, m // 4 + 1)))
+                uu, vv = np.meshgrid(np.linspace(0, 2 * np.pi, m + 1),
+                                     np.linspace(0, np.pi / 2, max(2, m // 4 + 1)))
                 parts.append(_grid_quads(rad * np.cos(uu) * np.sin(vv), rad * np.sin(uu) * np.sin(vv),
                                          sign * (half + rad * np.cos(vv))))
         else:
@@ -327,7 +329,7 @@ def cluster_mesh(verts, tris, budget):
         of_vertex, t = attempt(cells)
         if len(t) <= budget or cells <= 2:
             break
-        cells = max(2, int(cells * 0.85))
+        cells = max(2, min(cells - 1, int(cells * max(0.5, 0.95 * np.sqrt(budget / len(t))))))
     if len(t) > budget:  # a pathological mesh: keep every k-th triangle
         t = t[:: -(-len(t) // budget)]
     count = np.bincount(of_vertex)
@@ -449,6 +451,14 @@ def interest_points(data, runs):
 
 
 def main():
+    args, data = arguments_and_data()
+    try:
+        return draw(args, data)
+    except (KeyError, TypeError, ValueError, IndexError, AttributeError) as exc:  # a hand-made file
+        fail(f"{args.result}: not a plan_scene result ({type(exc).__name__}: {exc})")
+
+
+def arguments_and_data():
     ap = argparse.ArgumentParser(prog=PROG, description=__doc__.splitlines()[0])
     ap.add_argument("result")
     ap.add_argument("out")
@@ -463,8 +473,10 @@ def main():
         fail(f"cannot write {exc}")
     if out == os.path.realpath(args.result):
         fail(f"the figure {args.out} would replace its input {args.result}", 2)
-    data = load_result(args.result)
+    return args, load_result(args.result)
 
+
+def draw(args, data):
     if args.only == "runs":
         data.pop("trajectory", None)
     elif args.only == "trajectory":
