@@ -192,7 +192,7 @@ TEST_CASE("E11 absurd but valid solver budgets end by the other limits", "[error
   CHECK_THROWS_AS(GaSolver(g), ParameterError);
 }
 
-TEST_CASE("E23 every length, radius, size, margin, weight and tolerance is bounded in the API", "[errors][edge]") {
+TEST_CASE("E23 every length, radius, size, angle, margin, weight and tolerance is bounded in the API", "[errors][edge]") {
   // Up to the limit the arithmetic is honest: a capsule of 1e9 mm through the robot collides
   // (one of 1e155 vanished: its squared length overflowed).
   const Eigen::Isometry3d across(Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitY()) *
@@ -235,6 +235,21 @@ TEST_CASE("E23 every length, radius, size, margin, weight and tolerance is bound
   CHECK_THROWS_AS(Robot({s}), ModelError);
   s = Section();
   s.length = 1e9;
+  CHECK_NOTHROW(Robot({s}));
+  // Angles: one full turn either way (bounds of 1e300 gave the same useless answer everywhere).
+  s = Section();
+  s.theta_max = 1e300;
+  CHECK_THROWS_WITH(Robot({s}), Catch::Contains("theta bounds must be within +-1e5 rad"));
+  s = Section();
+  s.phi = -2e5;
+  CHECK_THROWS_WITH(Robot({s}), Catch::Contains("phi must be within +-1e5 rad"));
+  s = Section();
+  s.phi_free = true;
+  s.phi_min = -1e6;
+  CHECK_THROWS_WITH(Robot({s}), Catch::Contains("phi bounds must be within +-1e5 rad"));
+  s = Section();
+  s.theta_min = -1e5;  // beyond a full turn is allowed (a section may curl)
+  s.theta_max = 1e5;
   CHECK_NOTHROW(Robot({s}));
   // Options.
   SolveOptions o;

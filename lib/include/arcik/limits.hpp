@@ -22,6 +22,11 @@ constexpr double kMaxMeshScale = 1e9;
 constexpr double kMinMotionToleranceMm = 1e-6;
 constexpr double kMinWaypointSpacingRad = 1e-6;
 constexpr double kMaxWaypointSpacingRad = 1e3;
+// Section angles (phi, theta and phi bounds), rad: the range of the fast reduced sin/cos
+// (kinematics/fast_math.hpp). Sections may curl beyond a full turn, but bounds of 1e300 let
+// the solvers wander where every configuration is as useless as any other. Scene files are
+// stricter: |angle| <= 2 pi there (larger values are degrees written by mistake).
+constexpr double kMaxAngleRad = 1e5;
 // Time limits: 1e6 s (11.6 days) for a planning query, 1e9 ms for an IK solve (the same).
 constexpr double kMaxTimeLimitS = 1e6;
 constexpr double kMaxTimeLimitMs = 1e9;

@@ -28,6 +28,10 @@ void checkSection(const Section& s, std::size_t k) {
   if (!std::isfinite(s.phi)) fail("phi must be finite");
   if (!std::isfinite(s.theta_min) || !std::isfinite(s.theta_max))
     fail("theta bounds must be finite");
+  const auto turn = [](double a) { return std::abs(a) <= kMaxAngleRad; };
+  if (!turn(s.phi)) fail("phi must be within +-1e5 rad (got " + num(s.phi) + ")");
+  if (!turn(s.theta_min) || !turn(s.theta_max))
+    fail("theta bounds must be within +-1e5 rad (got [" + num(s.theta_min) + ", " + num(s.theta_max) + "])");
   if (!(s.theta_min < s.theta_max))
     fail("theta_min must be < theta_max (got " + std::to_string(s.theta_min) + " >= " +
          std::to_string(s.theta_max) + ")");
@@ -35,6 +39,8 @@ void checkSection(const Section& s, std::size_t k) {
     fail("radius must be a finite number in [0, 1e9] mm (got " + num(s.radius) + ")");
   if (s.phi_free) {
     if (!std::isfinite(s.phi_min) || !std::isfinite(s.phi_max)) fail("phi bounds must be finite");
+    if (!turn(s.phi_min) || !turn(s.phi_max))
+      fail("phi bounds must be within +-1e5 rad (got [" + num(s.phi_min) + ", " + num(s.phi_max) + "])");
     if (!(s.phi_min < s.phi_max)) fail("phi_min must be < phi_max");
   }
 }
