@@ -29,7 +29,7 @@
 namespace {
 
 constexpr const char* kProgram = "paper_experiments";
-constexpr int kMaxSolves = 100000;  // per solver and experiment (--runs, --points x --runs-per-point)
+constexpr int kMaxSolves = 10000;  // per solver and experiment (--runs, --points x --runs-per-point)
 
 using arcik::app::BadInput;
 

@@ -70,9 +70,9 @@ cp "$CONFINED" w/c_trajectory.csv   # the scene is named like the derived trajec
 refused plan_scene w/c_trajectory.csv --out w/c.json --no-figure
 refused plan_scene w/confined.yaml --out w/confined.yaml.json --figure w/confined.yaml.json
 mkdir -p pe && ln -s /dev/null pe/tables.md
-refused paper_experiments --runs 100000 --out-dir pe --no-figures --quiet
+refused paper_experiments --runs 10000 --out-dir pe --no-figures --quiet
 rm pe/tables.md && mkfifo pe/results.json
-refused paper_experiments --runs 100000 --out-dir pe --no-figures --quiet
+refused paper_experiments --runs 10000 --out-dir pe --no-figures --quiet
 mkdir -p ce && cp "$TINY" ce/table.md   # the scene itself is named like an output
 refused confined_experiment --scene ce/table.md --out-dir ce --runs 1000000 --no-figures --quiet
 refused confined_experiment --scene "$TINY" --out-dir /dev/null --no-figures --quiet
@@ -96,8 +96,8 @@ if [ "$(id -u)" -ne 0 ]; then
   chmod 755 w/ro
 fi
 mkdir -p pe2/results.json
-refused paper_experiments --runs 100000 --out-dir pe2 --no-figures --quiet
-refused paper_experiments --runs 100000 --out-dir w/a_file --no-figures --quiet
+refused paper_experiments --runs 10000 --out-dir pe2 --no-figures --quiet
+refused paper_experiments --runs 10000 --out-dir w/a_file --no-figures --quiet
 refused confined_experiment --scene "$TINY" --out-dir w/a_file/sub --runs 1000000 --no-figures --quiet
 refused trajectory_experiment --out-dir w/a_file --no-figures --quiet
 refused arcik_bench --out w/a_dir
@@ -135,6 +135,7 @@ refused plan_scene w/scene.yaml --runs 1000001 --no-figure --out w/n.json
 refused confined_experiment --scene "$TINY" --runs 1000000000 --out-dir ce3 --no-figures --quiet
 refused paper_experiments --runs 1000000000 --out-dir pe3 --no-figures --quiet
 refused paper_experiments --points 1000 --runs-per-point 1000 --out-dir pe3 --no-figures --quiet
+refused paper_experiments --runs 10001 --out-dir pe3 --no-figures --quiet
 refused plan_scene w/scene.yaml --records everything --no-figure --out w/n.json
 check_records() { # file level runs backbones
   $PY - "$@" <<'EOF' || fail "records: $*"

@@ -17,6 +17,7 @@
 namespace arcik {
 
 // An output path that must not be written (checkOutputs): programs treat it as bad input.
+// Thread safety: a value type; distinct objects may be used concurrently, one object not.
 class OutputPathError : public Error {
  public:
   using Error::Error;
@@ -61,9 +62,11 @@ std::string temporaryPathFor(const std::string& path, const std::string& extensi
 // Removes the temporaries of `path` (the pattern above) whose process is no longer alive on this
 // host, as regular files owned by this user. Names without `@<host>` (written by earlier
 // versions) count as this host's. Returns how many were removed; never throws.
+// Thread safety: reentrant; this process's own temporaries are never removed.
 std::size_t removeStaleTemporaries(const std::string& path);
 
 // The files a command reads and the ones it will write, checked before any work (checkOutputs).
+// Thread safety: a value type; distinct objects may be used concurrently, one object not.
 struct OutputSpec {
   std::string path;
   std::string label;  // how the user named it: "--out", "--figure", "--out-dir file results.json"
