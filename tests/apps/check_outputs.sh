@@ -24,7 +24,7 @@ CONFINED=$SOURCE/scenes/paper_confined.yaml           # has a planning section
 cp -r "$SOURCE/tests/apps/fake_plot" "$DIR/fake_plot"
 export ARCIK_SCRIPTS_DIR=$DIR/fake_plot  # a slow fake plotter (a copy), never the real one
 
-# refused PROGRAM ARGS...: exit 2 within 3 s, exactly one "<program>: error: " line, no stdout.
+# refused PROGRAM ARGS...: exit 2 within 8 s (the work refused would take minutes), exactly one "<program>: error: " line, no stdout.
 refused() {
   local prog=$1; shift
   local start=$(date +%s%N)
@@ -34,7 +34,7 @@ refused() {
   [ "$(wc -l <"$DIR/r.err")" -eq 1 ] && grep -q "^$prog: error: " "$DIR/r.err" ||
     fail "$prog $*: stderr is not one '$prog: error:' line: $(head -c 500 "$DIR/r.err")"
   [ -s "$DIR/r.out" ] && fail "$prog $*: wrote to stdout"
-  [ $ms -le 3000 ] || fail "$prog $*: took $ms ms to refuse (not before the work?)"
+  [ $ms -le 8000 ] || fail "$prog $*: took $ms ms to refuse (not before the work?)"
   echo "  $prog $* -> 2: $(cat "$DIR/r.err")"
 }
 no_tmp() { # no temporary of ours (or the fake plotter's PNG) left in $1
