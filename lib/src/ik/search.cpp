@@ -42,21 +42,26 @@ bool Search::budgetCheck() {
 }
 
 bool Search::poll() {
-  const auto now = std::chrono::steady_clock::now();
-  if (stopRequested())
-    stop_ = Stop::Requested;
-  else if (options_.time_limit_ms > 0.0 &&
-           std::chrono::duration<double, std::milli>(now - start_).count() >= options_.time_limit_ms)
-    stop_ = Stop::Time;
-  // The next poll after as many evaluations as took kPollNs at the rate since the last one.
-  const long long done = evaluations_ - last_poll_evaluations_;
-  if (done > 0) {
-    const double ns = std::chrono::duration<double, std::nano>(now - last_poll_).count();
-    const double fit = ns > 0.0 ? kPollNs * static_cast<double>(done) / ns : double(kMaxPollInterval);
-    poll_interval_ = fit >= double(kMaxPollInterval) ? kMaxPollInterval : std::max(1LL, static_cast<long long>(fit));
+  if (stopRequested()) stop_ = Stop::Requested;
+  // The clock: with a time limit at every poll; without, while polls are closer than
+  // kMaxPollInterval and every kUntimedPolls-th poll otherwise (to see evaluations get slower).
+  const bool timed = options_.time_limit_ms > 0.0 || poll_interval_ < kMaxPollInterval || ++untimed_polls_ >= kUntimedPolls;
+  if (timed) {
+    untimed_polls_ = 0;
+    const auto now = std::chrono::steady_clock::now();
+    if (stop_ == Stop::None && options_.time_limit_ms > 0.0 &&
+        std::chrono::duration<double, std::milli>(now - start_).count() >= options_.time_limit_ms)
+      stop_ = Stop::Time;
+    // The next poll after as many evaluations as took kPollNs at the rate since the last one.
+    const long long done = evaluations_ - last_poll_evaluations_;
+    if (done > 0) {
+      const double ns = std::chrono::duration<double, std::nano>(now - last_poll_).count();
+      const double fit = ns > 0.0 ? kPollNs * static_cast<double>(done) / ns : double(kMaxPollInterval);
+      poll_interval_ = fit >= double(kMaxPollInterval) ? kMaxPollInterval : std::max(1LL, static_cast<long long>(fit));
+    }
+    last_poll_ = now;
+    last_poll_evaluations_ = evaluations_;
   }
-  last_poll_ = now;
-  last_poll_evaluations_ = evaluations_;
   next_poll_ = evaluations_ + poll_interval_;
   scheduleCheck();
   return stop_ == Stop::None;

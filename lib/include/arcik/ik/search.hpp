@@ -116,11 +116,12 @@ class Search {
   }
   bool budgetCheck();
   // Reads the stop flag and the clock (sets stop_), and schedules the next poll from the time
-  // per evaluation since the last one. Returns stop_ == Stop::None.
+  // per evaluation since the clock was last read. Returns stop_ == Stop::None.
   bool poll();
   void scheduleCheck();
   static constexpr long long kMaxPollInterval = 16;
   static constexpr double kPollNs = 250e3;
+  static constexpr int kUntimedPolls = 8;
   double acceptWithTerms(const Eigen::Ref<const Eigen::VectorXd>& q, Eigen::Index column);
   void noteCandidate(const Eigen::Ref<const Eigen::VectorXd>& q, double f, double position_error_sq) {
     if (f < best_objective_) noteBest(q, f, position_error_sq);
@@ -146,7 +147,8 @@ class Search {
   long long next_poll_ = 0;      // evaluation count at which the flag and the clock are read next
   long long next_check_ = 0;     // min(next_poll_, the cap): budgetLeft's fast path ends there
   long long poll_interval_ = 1;  // evaluations between polls (1..kMaxPollInterval)
-  long long last_poll_evaluations_ = 0;
+  long long last_poll_evaluations_ = 0;  // at the last poll that read the clock
+  int untimed_polls_ = 0;                 // polls since the clock was read
   int iteration_ = -1;
   bool open_ = false;  // an iteration was started and not yet closed by nextIteration()
   Stop stop_ = Stop::None;

@@ -32,16 +32,18 @@ using IterationCallback = std::function<bool(const IterationInfo&)>;
 struct SolveOptions {
   int population = 20;               // agents / particles / individuals (paper section 4)
   int iterations = 80;               // generations (paper section 4)
-  long long max_evaluations = 0;     // cap on objective evaluations; 0 = none
-  double time_limit_ms = 0.0;        // wall-clock limit; 0 = none
+  // Cap on evaluations (every objective or residual-vector evaluation, LM's difference
+  // columns included: docs/solvers.md); never exceeded. 0 = none.
+  long long max_evaluations = 0;
+  double time_limit_ms = 0.0;        // wall-clock limit; 0 = none; any finite value (a double compare)
   double tolerance_mm = 0.01;        // a result converged when its position error is within this
   bool stop_at_tolerance = false;    // stop early once converged; off reproduces the paper's budget
   std::uint64_t seed = 1;            // every random choice flows from it
   std::optional<Eigen::VectorXd> initial_guess;  // placed in the initial population (clamped)
   IterationCallback callback;        // progress and cancellation; may be empty
   // Stop request: when *stop becomes true (set from any thread, or from a signal handler:
-  // std::atomic<bool> is lock-free here), the solve ends within a few evaluations with the best
-  // so far, status Cancelled. Not owned; must outlive the solve. nullptr = never.
+  // std::atomic<bool> is lock-free here), the solve ends with the best so far, status Cancelled,
+  // within about 0.25 ms of work or one evaluation, whichever is longer (docs/solvers.md). Not owned; must outlive the solve. nullptr = never.
   const std::atomic<bool>* stop = nullptr;
 
   void validate(const Robot& robot) const;
