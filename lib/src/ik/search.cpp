@@ -164,7 +164,9 @@ bool Search::residualsAndJacobian(const Eigen::VectorXd& q, Eigen::VectorXd& r, 
   if (jac.rows() != m || jac.cols() != n) jac.resize(m, n);
   Eigen::Vector3d tip;
   positionJacobian(problem_.robot(), q, jpos_, &tip);
-  jac.topRows<3>() = -jpos_;
+  // With terms, the position rows are written column by column below: a fresh m x n matrix of a
+  // long robot is first touched there, page by page, between polls.
+  if (m == 3) jac = -jpos_;
   problem_.residuals(q, ws_);
   r = ws_.residuals;
   ++evaluations_;
@@ -183,6 +185,7 @@ bool Search::residualsAndJacobian(const Eigen::VectorXd& q, Eigen::VectorXd& r, 
       qh_[j] = q[j] + step;
       problem_.residuals(qh_, ws_);
       ++evaluations_;
+      jac.col(j).head<3>() = -jpos_.col(j);
       jac.col(j).tail(m - 3) = (ws_.residuals.tail(m - 3) - r.tail(m - 3)) / step;
       qh_[j] = q[j];
     }
