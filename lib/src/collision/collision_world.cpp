@@ -436,6 +436,9 @@ void CollisionChecker::buildChainTree() {
     todo.push_back({l + 1, t.depth + 1});
     todo.push_back({l, t.depth + 1});
   }
+  // visitSelfLeaves' fixed stack holds 3 depth + 1 pairs; kMaxCapsules keeps the depth at 16.
+  if (3 * chain_depth_ + 1 > 128)
+    throw Error("self-collision tree too deep for " + std::to_string(num_capsules_) + " capsules");
   for (auto it = chain_tree_.rbegin(); it != chain_tree_.rend(); ++it) {
     ChainNode& n = *it;
     n.max_key = -kInfinity;
