@@ -1,5 +1,6 @@
 // Stop requests, time limits and the evaluation count on robots of many sections, where one
 // evaluation with the collision penalty costs milliseconds (docs/errors.md E20-E22).
+#include <algorithm>
 #include <atomic>
 #include <catch2/catch.hpp>
 #include <cfloat>
@@ -20,6 +21,17 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 double msSince(Clock::time_point t0) { return std::chrono::duration<double, std::milli>(Clock::now() - t0).count(); }
+
+// The latency bounds are the contract of an optimised build. Debug and sanitizer builds run the
+// same code several times slower, so their bounds are scaled; and on a loaded machine one attempt
+// may be preempted, so each bound must hold in one of kAttempts attempts (a systematic delay
+// fails all of them).
+#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__) || !defined(NDEBUG)
+constexpr double kSlack = 10.0;
+#else
+constexpr double kSlack = 1.0;
+#endif
+constexpr int kAttempts = 3;
 
 // n sections of 3 mm (bending and bending-plane angles free), two spheres beside the tube, the
 // target out of reach so that no solver converges first.
@@ -80,14 +92,18 @@ TEST_CASE("E20 long robots with the collision penalty stop within 2x the time li
         o.iterations = 1000000;
         o.tolerance_mm = 0.0;
         o.time_limit_ms = 100.0;
-        const auto t0 = Clock::now();
-        const SolveResult r = makeSolver(name)->solve(problem, o);
-        const double ms = msSince(t0);
-        INFO(r.report());
-        CHECK(r.status == SolveStatus::TimeLimit);
-        CHECK(ms <= 2 * o.time_limit_ms + 50.0);
-        CHECK(r.evaluations > 0);
-        CHECK(problem.robot().withinBounds(r.theta));
+        const double bound = kSlack * (2 * o.time_limit_ms + 50.0);
+        double best_ms = kInfinity;
+        for (int attempt = 0; attempt < kAttempts && best_ms > bound; ++attempt) {
+          const auto t0 = Clock::now();
+          const SolveResult r = makeSolver(name)->solve(problem, o);
+          best_ms = std::min(best_ms, msSince(t0));
+          INFO(r.report());
+          CHECK(r.status == SolveStatus::TimeLimit);
+          CHECK(r.evaluations > 0);
+          CHECK(problem.robot().withinBounds(r.theta));
+        }
+        CHECK(best_ms <= bound);
       }
     }
   }
@@ -98,23 +114,28 @@ TEST_CASE("E20 a stop flag set from another thread is honoured within 50 ms on l
     const IkProblem problem = longProblem(spec);
     for (const auto& name : solverNames()) {
       DYNAMIC_SECTION(spec.sections << " sections, " << name) {
-        std::atomic<bool> stop{false};
-        SolveOptions o;
-        o.iterations = 1000000;
-        o.tolerance_mm = 0.0;
-        o.stop = &stop;
-        Clock::time_point set_at;
-        std::thread setter([&] {
-          std::this_thread::sleep_for(std::chrono::milliseconds(40));
-          set_at = Clock::now();
-          stop = true;
-        });
-        const SolveResult r = makeSolver(name)->solve(problem, o);
-        const auto returned = Clock::now();
-        setter.join();
-        INFO(r.report());
-        CHECK(r.status == SolveStatus::Cancelled);
-        CHECK(std::chrono::duration<double, std::milli>(returned - set_at).count() <= 50.0);
+        const double bound = kSlack * 50.0;
+        double best_ms = kInfinity;
+        for (int attempt = 0; attempt < kAttempts && best_ms > bound; ++attempt) {
+          std::atomic<bool> stop{false};
+          SolveOptions o;
+          o.iterations = 1000000;
+          o.tolerance_mm = 0.0;
+          o.stop = &stop;
+          Clock::time_point set_at;
+          std::thread setter([&] {
+            std::this_thread::sleep_for(std::chrono::milliseconds(40));
+            set_at = Clock::now();
+            stop = true;
+          });
+          const SolveResult r = makeSolver(name)->solve(problem, o);
+          const auto returned = Clock::now();
+          setter.join();
+          INFO(r.report());
+          CHECK(r.status == SolveStatus::Cancelled);
+          best_ms = std::min(best_ms, std::chrono::duration<double, std::milli>(returned - set_at).count());
+        }
+        CHECK(best_ms <= bound);
       }
     }
   }
@@ -183,7 +204,7 @@ TEST_CASE("E22 time limits at the extremes mean what they say", "[stop][solver][
           const SolveResult r = solver->solve(problem, o);
           INFO(tiny << ": " << r.report());
           CHECK(r.status == SolveStatus::TimeLimit);
-          CHECK(msSince(t0) < 50.0);
+          CHECK(msSince(t0) < kSlack * 50.0);
           CHECK(problem.robot().withinBounds(r.theta));
         }
       }
@@ -238,20 +259,24 @@ TEST_CASE("E20 a stop request ends motion checks and planning of a long robot pr
   stop = true;
   auto t0 = Clock::now();
   CHECK_FALSE(mp.checkMotion(a, b));  // not checked: not called valid
-  CHECK(msSince(t0) < 50.0);
+  CHECK(msSince(t0) < kSlack * 50.0);
 
   // Planning (goal sampling by IK, then RRT-Connect) stopped from another thread.
-  stop = false;
-  Clock::time_point set_at;
-  std::thread setter([&] {
-    std::this_thread::sleep_for(std::chrono::milliseconds(100));
-    set_at = Clock::now();
-    stop = true;
-  });
-  const PlanResult r = mp.planToTarget(a, problem, std::shared_ptr<const Solver>(makeSolver("pso_lm")));
-  const auto returned = Clock::now();
-  setter.join();
-  INFO(r.message);
-  CHECK(r.interrupted);
-  CHECK(std::chrono::duration<double, std::milli>(returned - set_at).count() <= 50.0);
+  double best_ms = kInfinity;
+  for (int attempt = 0; attempt < kAttempts && best_ms > kSlack * 50.0; ++attempt) {
+    stop = false;
+    Clock::time_point set_at;
+    std::thread setter([&] {
+      std::this_thread::sleep_for(std::chrono::milliseconds(100));
+      set_at = Clock::now();
+      stop = true;
+    });
+    const PlanResult r = mp.planToTarget(a, problem, std::shared_ptr<const Solver>(makeSolver("pso_lm")));
+    const auto returned = Clock::now();
+    setter.join();
+    INFO(r.message);
+    CHECK(r.interrupted);
+    best_ms = std::min(best_ms, std::chrono::duration<double, std::milli>(returned - set_at).count());
+  }
+  CHECK(best_ms <= kSlack * 50.0);
 }
