@@ -168,4 +168,22 @@ TEST_CASE("more capsules than kMaxCapsules are refused, in the API and in scenes
     CHECK(e.line() == static_cast<int>(sections.size()) + 5);
     CHECK_THAT(e.what(), Catch::Contains(std::to_string(kMaxCapsules)));
   }
+  // No collision block: the default capsules per section count, and the error names the robot.
+  const int too_long = kMaxCapsules / CollisionOptions{}.capsules_per_section + 1;
+  std::string long_yaml = "robot:\n  sections:\n";
+  for (int k = 0; k < too_long; ++k) long_yaml += "    - {length: 1}\n";
+  long_yaml += "goal: {position: [0, 0, 100]}\n";
+  try {
+    parseScene(long_yaml, "longer.yaml");
+    FAIL("no SceneError");
+  } catch (const SceneError& e) {
+    CHECK(e.key() == "robot");
+    CHECK(e.line() == 2);
+    CHECK_THAT(e.what(), Catch::Contains("default collision.capsules_per_section") &&
+                             Catch::Contains(std::to_string(kMaxCapsules)));
+  }
+  long_yaml = "robot:\n  sections:\n";
+  for (int k = 0; k + 1 < too_long; ++k) long_yaml += "    - {length: 1}\n";
+  long_yaml += "goal: {position: [0, 0, 100]}\n";
+  CHECK_NOTHROW(parseScene(long_yaml, "long_enough.yaml"));
 }

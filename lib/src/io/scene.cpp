@@ -1058,7 +1058,17 @@ Scene parseScene(const std::string& yaml_text, const std::string& display_name) 
   scene.goal = r.goal(top["goal"]);
   if (top.has("solver")) scene.solver = r.solver(top["solver"]);
   scene.solver.options.tolerance_mm = scene.goal.tolerance;
-  if (top.has("collision")) scene.collision = r.collision(top["collision"], scene.robot.numSections());
+  if (top.has("collision")) {
+    scene.collision = r.collision(top["collision"], scene.robot.numSections());
+  } else if (static_cast<long long>(scene.robot.numSections()) * scene.collision.capsules_per_section > kMaxCapsules) {
+    // The default capsules per section on a very long robot: the checker's limit, said at load.
+    p.fail(top["robot"], "has " + std::to_string(scene.robot.numSections()) + " sections, " +
+                             std::to_string(static_cast<long long>(scene.robot.numSections()) *
+                                            scene.collision.capsules_per_section) +
+                             " capsules with the default collision.capsules_per_section (" +
+                             std::to_string(scene.collision.capsules_per_section) + "); at most " +
+                             std::to_string(kMaxCapsules) + " (sections x capsules_per_section)");
+  }
   if (top.has("planning")) scene.planning = r.planning(top["planning"]);
   // Planning reuses the scene's goal tolerance and IK budget for its goal samples and targets.
   scene.planning.options.goal.tolerance_mm = scene.goal.tolerance;
