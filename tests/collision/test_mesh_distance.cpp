@@ -22,6 +22,14 @@ namespace {
 
 using V = Eigen::Vector3d;
 
+// Random capsules and configurations per test; Debug and sanitizer builds (CI's ASan stage runs
+// this file too) take a fifth, the adversarial cases all the same.
+#ifdef NDEBUG
+constexpr int kThin = 1;
+#else
+constexpr int kThin = 5;
+#endif
+
 // The kernel's distance, checked for its witness points on the way: s on the segment, t on the
 // triangle, |s - t|^2 the value returned.
 double kernelDistance(const V& p, const V& q, const V& a, const V& b, const V& c) {
@@ -131,7 +139,8 @@ TEST_CASE("capsule-mesh distance equals brute force over every triangle", "[coll
   };
   const CollisionWorld w(meshes);
   int hits = 0, zero = 0;
-  for (int k = 0; k < 3000; ++k) {
+  const int n = 3000 / kThin;
+  for (int k = 0; k < n; ++k) {
     const int i = k % 3;
     const V p = randomPoint(rng, -60, 60);
     // Every 4th capsule starts exactly on a vertex of the mesh (the case that aborted in libccd);
@@ -162,8 +171,8 @@ TEST_CASE("capsule-mesh distance equals brute force over every triangle", "[coll
     hits += d.distance <= 0;
     zero += d.distance == -cap.radius;
   }
-  CHECK(hits > 300);
-  CHECK(zero > 300);  // the capsules starting on a vertex, at least
+  CHECK(hits > n / 10);
+  CHECK(zero > n / 10);  // the capsules starting on a vertex (a quarter), at least
 }
 
 TEST_CASE("the paper robot over floor plates: no abort, brute-force values", "[collision][mesh]") {
@@ -197,7 +206,7 @@ TEST_CASE("the paper robot over floor plates: no abort, brute-force values", "[c
       auto s = checker->makeScratch();
       std::vector<double> d;
       Eigen::VectorXd res(checker->numCapsules());
-      for (int t = 0; t < 80; ++t) {
+      for (int t = 0; t < 80 / kThin; ++t) {
         const Eigen::VectorXd q = t == 0 ? robot.straightConfiguration() : randomConfig(robot, rng);
         INFO("configuration " << t);
         const std::vector<Capsule> caps = capsuleChain(robot, q, opt.capsules_per_section);
