@@ -15,6 +15,7 @@
 #include "arcik/ik/solvers/pso.hpp"
 #include "arcik/io/scene.hpp"
 #include "arcik/kinematics/forward_kinematics.hpp"
+#include "arcik/limits.hpp"
 #include "arcik/model/presets.hpp"
 #include "arcik/planning/motion_planner.hpp"
 
@@ -190,6 +191,46 @@ TEST_CASE("E11 absurd but valid solver budgets end by the other limits", "[error
   GaParams g;
   g.crossover_probability = 2.0;
   CHECK_THROWS_AS(GaSolver(g), ParameterError);
+}
+
+TEST_CASE("E29 a population too large for memory on a long robot is refused before any allocation", "[errors][edge]") {
+  // 10^6 agents of a 1000-section robot (2000 variables) grew to 24 GB and were killed by the
+  // kernel; the limit is population x variables <= kMaxPopulationEntries.
+  std::vector<Section> secs(1000);
+  for (auto& sec : secs) {
+    sec.length = 3.0;
+    sec.phi_free = true;
+  }
+  const Robot robot(secs, "long");
+  SolveOptions o;
+  o.population = 1000000;
+  try {
+    o.validate(robot);
+    FAIL("no ParameterError");
+  } catch (const ParameterError& e) {
+    CHECK(e.field() == "SolveOptions::population");
+    CHECK_THAT(e.what(), Catch::Contains("at most " + std::to_string(kMaxPopulationEntries / 2000)));
+  }
+  CHECK_THROWS_AS(makeSolver("pso")->solve(IkProblem(robot, {0, 0, 1000}), o), ParameterError);
+  o.population = static_cast<int>(kMaxPopulationEntries / 2000);
+  CHECK_NOTHROW(o.validate(robot));
+  o.population = static_cast<int>(kMaxPopulationEntries / 2000) + 1;
+  CHECK_THROWS_AS(o.validate(robot), ParameterError);
+  // The paper's robot keeps the full range.
+  o.population = 1000000;
+  CHECK_NOTHROW(o.validate(dcmSCdcr()));
+  // In a scene: at the solver's population key.
+  std::string yaml = "robot:\n  sections:\n";
+  for (int k = 0; k < 1000; ++k) yaml += "    - {length: 3, phi_free: true}\n";
+  yaml += "goal: {position: [0, 0, 1000]}\nsolver: {name: pso, population: 1000000}\n";
+  try {
+    parseScene(yaml, "long.yaml");
+    FAIL("no SceneError");
+  } catch (const SceneError& e) {
+    CHECK(e.key() == "solver.population");
+    CHECK(e.line() == 1004);
+    CHECK_THAT(e.what(), Catch::Contains("at most 10000 for this robot"));
+  }
 }
 
 TEST_CASE("E23 every length, radius, size, angle, margin, weight and tolerance is bounded in the API", "[errors][edge]") {

@@ -27,6 +27,10 @@ constexpr double kMaxWaypointSpacingRad = 1e3;
 // the solvers wander where every configuration is as useless as any other. Scene files are
 // stricter: |angle| <= 2 pi there (larger values are degrees written by mistake).
 constexpr double kMaxAngleRad = 1e5;
+// Population size times the number of variables: the solvers keep a few population matrices
+// (about 60 bytes per entry at the most, GA), so this bounds a solve's memory near 1.2 GB. A
+// population of 10^6 on a 1000-section robot would need over 100 GB.
+constexpr long long kMaxPopulationEntries = 20000000;
 // Time limits: 1e6 s (11.6 days) for a planning query, 1e9 ms for an IK solve (the same).
 constexpr double kMaxTimeLimitS = 1e6;
 constexpr double kMaxTimeLimitMs = 1e9;

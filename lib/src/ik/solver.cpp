@@ -1,5 +1,6 @@
 #include "arcik/ik/solver.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -12,6 +13,12 @@ namespace arcik {
 void SolveOptions::validate(const Robot& robot) const {
   require(population >= 2, "SolveOptions::population", "must be >= 2 (got " + std::to_string(population) + ")");
   require(population <= 1000000, "SolveOptions::population", "must be <= 1000000");
+  const long long entries = static_cast<long long>(population) * robot.numVariables();
+  require(entries <= kMaxPopulationEntries, "SolveOptions::population",
+          "times the robot's " + std::to_string(robot.numVariables()) + " variables must be <= " +
+              std::to_string(kMaxPopulationEntries) + " (the population's memory); got " +
+              std::to_string(population) + ", at most " +
+              std::to_string(kMaxPopulationEntries / std::max(1, robot.numVariables())) + " for this robot");
   require(iterations >= 1, "SolveOptions::iterations", "must be >= 1 (got " + std::to_string(iterations) + ")");
   require(max_evaluations >= 0, "SolveOptions::max_evaluations", "must be >= 0 (0 = no cap)");
   require(std::isfinite(time_limit_ms) && time_limit_ms >= 0.0, "SolveOptions::time_limit_ms",
