@@ -30,6 +30,7 @@ PROG = "plot_scene"
 figure_output.install(PROG)
 
 import argparse  # noqa: E402 (after the signal handlers on purpose)
+import io  # noqa: E402
 import json  # noqa: E402
 import os  # noqa: E402
 import re  # noqa: E402
@@ -90,11 +91,52 @@ def _parse_rows(piece, dtype):
     return values.reshape(rows, 3)
 
 
-def _read_fast(path):
-    """The result with every "vertices", "triangles" and "backbone" array of 3-vectors parsed
-    by numpy in chunks (json.load would make a Python object of every number)."""
-    arrays, text = [], []
+_RUNS_OPEN = b' "runs": [\n'
+_RUN_LINE = b"  {"
+
+
+def _thin_runs(path):
+    """plan_scene writes each run record on a line of its own in the top-level "runs" array.
+    Beyond RUNS_MAX runs, keep only the evenly spaced ones that are drawn (json would build a dict
+    of every run: 4 GB for a million). Returns (the thinned text as a file, runs, collision-free
+    runs), or None when there are not that many runs or the layout is not that."""
+    total = free = 0
     with open(path, "rb") as f:
+        inside = False
+        for line in f:
+            if not inside:
+                inside = line == _RUNS_OPEN
+                continue
+            if not line.startswith(_RUN_LINE):
+                break
+            total += 1
+            free += b'"collision_free":true' in line
+    if total <= RUNS_MAX:
+        return None
+    keep = set(np.linspace(0, total - 1, RUNS_MAX).round().astype(int).tolist())  # last included
+    out, i, state = io.BytesIO(), -1, 0  # state: 0 before the runs, 1 in them, 2 after
+    with open(path, "rb") as f:
+        for line in f:
+            if state == 1 and line.startswith(_RUN_LINE):
+                i += 1
+                if i in keep:
+                    out.write(line.rstrip(b"\r\n").rstrip(b",") + (b"\n" if i == total - 1 else b",\n"))
+                continue
+            if state == 1:
+                state = 2
+            elif state == 0 and line == _RUNS_OPEN:
+                state = 1
+            out.write(line)
+    out.seek(0)
+    return out, total, free
+
+
+def _read_fast(source):
+    """The result with every "vertices", "triangles" and "backbone" array of 3-vectors parsed
+    by numpy in chunks (json.load would make a Python object of every number). `source`: a path
+    or a binary file."""
+    arrays, text = [], []
+    with (open(source, "rb") if isinstance(source, (str, bytes, os.PathLike)) else source) as f:
         buf, eof = b"", False
 
         def more(buf):
@@ -165,7 +207,10 @@ def _read_fast(path):
 def load_result(path):
     try:
         try:
-            data = _read_fast(path)
+            thin = _thin_runs(path)
+            data = _read_fast(thin[0] if thin else path)
+            if thin:
+                data["runs_in_file"], data["runs_collision_free"] = thin[1], thin[2]
         except (_NotFast, ValueError, IndexError):
             with open(path, encoding="utf-8") as f:  # anything unusual: the plain (slow) way
                 data = json.load(f)
@@ -481,12 +526,15 @@ def draw(args, data):
         data.pop("trajectory", None)
     elif args.only == "trajectory":
         data["runs"] = []
+        data.pop("runs_in_file", None)
     runs = data.get("runs", [])
+    n_runs = data.get("runs_in_file", len(runs))  # the reader may have kept only the drawn ones
     notes = []
     drawn_runs = runs
     if len(runs) > RUNS_MAX:  # evenly spaced, the first and the last included
         drawn_runs = [runs[i] for i in np.linspace(0, len(runs) - 1, RUNS_MAX).round().astype(int)]
-        notes.append(f"showing {RUNS_MAX:,} of {len(runs):,} runs (evenly spaced)")
+    if n_runs > len(drawn_runs):
+        notes.append(f"showing {len(drawn_runs):,} of {n_runs:,} runs (evenly spaced)")
 
     fig = plt.figure(figsize=(7, 7))
     ax = fig.add_subplot(111, projection="3d")
@@ -497,9 +545,12 @@ def draw(args, data):
         ax.plot(b[:, 0], b[:, 1], b[:, 2], "--", color="0.3", linewidth=1.2, label="start")
 
     drawn = set()
+    tips = {True: [], False: []}  # runs recorded without their backbone (--records runs): the tip
     for run in drawn_runs:
         b = np.asarray(run.get("backbone", []), dtype=float).reshape(-1, 3)
         if not len(b):
+            if len(run.get("tip", [])) == 3:
+                tips[bool(run.get("collision_free", False))].append(run["tip"])
             continue
         free = bool(run.get("collision_free", False))
         reached = bool(run.get("within_tolerance", True))
@@ -508,7 +559,13 @@ def draw(args, data):
             label = ("collision-free" if free else "colliding") + ("" if reached else ", missed the goal")
             drawn.add((free, reached))
         ax.plot(b[:, 0], b[:, 1], b[:, 2], "-" if reached else ":", color="tab:blue" if free else "tab:red",
-                linewidth=1.6 if len(runs) < 5 else 1.0, alpha=0.9, label=label)
+                linewidth=1.6 if n_runs < 5 else 1.0, alpha=0.9, label=label)
+
+    for free, pts in tips.items():
+        if pts:
+            p = np.asarray(pts, dtype=float)
+            ax.scatter(p[:, 0], p[:, 1], p[:, 2], s=8, color="tab:blue" if free else "tab:red",
+                       label=("tips, collision-free" if free else "tips, colliding") + " (no backbones recorded)")
 
     snaps = data.get("trajectory", {}).get("snapshots", [])
     for i, snap in enumerate(snaps):
@@ -543,10 +600,10 @@ def draw(args, data):
     ax.set_zlabel("z (mm)")
     title = args.title
     if title is None:
-        n_free = sum(1 for r in runs if r.get("collision_free"))
+        n_free = data.get("runs_collision_free", sum(1 for r in runs if r.get("collision_free")))
         title = os.path.basename(data.get("scene", "scene"))
         if runs:
-            title += f": {n_free}/{len(runs)} collision-free"
+            title += f": {n_free}/{n_runs} collision-free"
         elif snaps:
             t = data["trajectory"]
             title += f": trajectory, {t.get('status')}, min clearance {t.get('min_clearance_mm') or 0:.1f} mm"

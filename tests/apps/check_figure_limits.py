@@ -209,6 +209,31 @@ def large(plan_scene, source, work):
     check(meshes == 14 and isinstance(fast["runs"][0]["backbone"], np.ndarray) and same(fast, plain),
           f"the fast reader parses plan_scene's JSON as json does ({meshes} meshes as numpy arrays)")
 
+    # Many runs: the reader keeps only the drawn ones (plan_scene writes one run per line), the
+    # same runs as json would pick, and the counts of all of them.
+    runs_yaml, runs_json = os.path.join(work, "tiny.yaml"), os.path.join(work, "runs20k.json")
+    shutil.copy(os.path.join(source, "tests", "scenes", "outputs", "tiny.yaml"), runs_yaml)
+    rc = subprocess.run([plan_scene, runs_yaml, "--runs", "20000", "--no-figure", "--quiet", "--out",
+                         runs_json]).returncode
+    check(rc in (0, 3), f"plan_scene writes 20,000 runs (exit {rc})")
+    thin = plot_scene.load_result(runs_json)
+    with open(runs_json) as f:
+        plain = json.load(f)
+    picked = np.linspace(0, len(plain["runs"]) - 1, plot_scene.RUNS_MAX).round().astype(int)
+    free = sum(1 for r in plain["runs"] if r["collision_free"])
+    check(len(thin["runs"]) == plot_scene.RUNS_MAX and thin["runs_in_file"] == 20000
+          and thin["runs_collision_free"] == free
+          and all(same(a, plain["runs"][i]) for a, i in zip(thin["runs"], picked)),
+          f"20,000 runs: the reader keeps the {plot_scene.RUNS_MAX} drawn ones and counts all ({free} collision-free)")
+    png = os.path.join(work, "runs20k.png")
+    rc, err, wall, rss = run_measured([PYTHON, script, runs_json, png])
+    print(f"20,000 runs ({os.path.getsize(runs_json) / 1e6:.0f} MB of JSON): wall {wall:.2f} s, peak RSS {rss:.0f} MB",
+          flush=True)
+    check(rc == 0 and not err and rss < 200, f"20,000 runs: exit 0 silently, peak RSS {rss:.0f} MB < 200 MB")
+    caption = check_png(png, "20,000 runs")
+    check("showing 200 of 20,000 runs" in caption, f"20,000 runs: the caption says so ({caption!r})")
+    os.unlink(runs_json)
+
     # 10,000 obstacles through plan_scene.
     yaml_path, result = os.path.join(work, "obstacles10k.yaml"), os.path.join(work, "obstacles10k.json")
     cluttered_yaml(yaml_path, 10000)
