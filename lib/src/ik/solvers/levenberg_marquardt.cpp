@@ -49,7 +49,8 @@ bool denseSolve(const Search& s) {
 
 LevenbergMarquardt::LevenbergMarquardt(Search& s, const LmParams& params)
     : s_(s), p_(params), dense_(denseSolve(s)), g_(s.dim()), step_(s.dim()), q_trial_(s.dim()),
-      h_(dense_ ? s.dim() : 0, dense_ ? s.dim() : 0), ldlt_(dense_ ? s.dim() : 0) {}
+      h_(dense_ ? s.dim() : 0, dense_ ? s.dim() : 0), ldlt_(dense_ ? s.dim() : 0),
+      frozen_(static_cast<std::size_t>(s.dim())) {}
 
 bool LevenbergMarquardt::solveCg(double lambda) {
   // Hestenes & Stiefel 1952 on (J^T J + lambda I) d = -g over the free variables, J^T J never
@@ -90,13 +91,14 @@ double LevenbergMarquardt::run(Eigen::VectorXd& q) {
   for (int it = 0; it < p_.max_iterations && !s_.converged(); ++it) {
     // Gauss-Newton model: minimise |r + J d|^2 + lambda |d|^2.
     g_.noalias() = jac_.transpose() * r_;
+    // Variables on a bound whose descent direction points outwards are frozen for this step.
+    for (int j = 0; j < n; ++j) frozen_[j] = (q[j] <= lo[j] && g_[j] > 0.0) || (q[j] >= hi[j] && g_[j] < 0.0);
     if (dense_) {
       h_.noalias() = jac_.transpose() * jac_;
       if (lambda < 0.0) lambda = p_.initial_damping * std::max(h_.diagonal().maxCoeff(), 1e-12);
       h_.diagonal().array() += lambda;
-      // Variables on a bound whose descent direction points outwards are frozen for this step.
       for (int j = 0; j < n; ++j) {
-        if ((q[j] <= lo[j] && g_[j] > 0.0) || (q[j] >= hi[j] && g_[j] < 0.0)) {
+        if (frozen_[j]) {
           h_.row(j).setZero();
           h_.col(j).setZero();
           h_(j, j) = 1.0;
@@ -107,11 +109,8 @@ double LevenbergMarquardt::run(Eigen::VectorXd& q) {
       step_ = ldlt_.solve(-g_);
     } else {
       if (lambda < 0.0) lambda = p_.initial_damping * std::max(jac_.colwise().squaredNorm().maxCoeff(), 1e-12);
-      frozen_.resize(n);
-      for (int j = 0; j < n; ++j) {
-        frozen_[j] = (q[j] <= lo[j] && g_[j] > 0.0) || (q[j] >= hi[j] && g_[j] < 0.0);
+      for (int j = 0; j < n; ++j)
         if (frozen_[j]) g_[j] = 0.0;
-      }
       if (!solveCg(lambda)) break;
     }
     q_trial_ = (q + step_).cwiseMax(lo).cwiseMin(hi);
