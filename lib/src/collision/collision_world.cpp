@@ -263,8 +263,8 @@ namespace {
 // separated; when penetrating, the depth of the deepest axis point, a lower bound of the
 // translation depth).
 template <class Surface>
-PairDistance sweptDistance(const Capsule& c, const Eigen::Isometry3d& pose, Surface&& surface) {
-  const Eigen::Isometry3d inv = pose.inverse();
+PairDistance sweptDistance(const Capsule& c, const Eigen::Isometry3d& pose, const Eigen::Isometry3d& inv,
+                           Surface&& surface) {
   const Eigen::Vector3d a = inv * c.a, b = inv * c.b;
   const double t = detail::minimiseAlongSegment(a, b, [&](const Eigen::Vector3d& p) { return surface(p).sd; });
   const Eigen::Vector3d p = a + t * (b - a);
@@ -294,11 +294,13 @@ PairDistance CollisionWorld::distance(const Capsule& c, int i, double bound) con
     }
     case ShapeType::Box: {
       const Eigen::Vector3d h = 0.5 * o.size;
-      return sweptDistance(c, o.pose, [&](const Eigen::Vector3d& p) { return detail::boxSurface(p, h); });
+      return sweptDistance(c, o.pose, impl_->inverse_pose[k],
+                           [&](const Eigen::Vector3d& p) { return detail::boxSurface(p, h); });
     }
     case ShapeType::Cylinder: {
       const double r = o.radius, hl = 0.5 * o.length;
-      return sweptDistance(c, o.pose, [&](const Eigen::Vector3d& p) { return detail::cylinderSurface(p, r, hl); });
+      return sweptDistance(c, o.pose, impl_->inverse_pose[k],
+                           [&](const Eigen::Vector3d& p) { return detail::cylinderSurface(p, r, hl); });
     }
     case ShapeType::Mesh:
       break;
