@@ -221,16 +221,6 @@ nlohmann::json recordAt(const SceneReport& rep, std::size_t i) {
 
 }  // namespace
 
-nlohmann::json sceneResultJson(const SceneReport& rep) {
-  nlohmann::json j = resultHead(rep);
-  nlohmann::json runs = nlohmann::json::array();
-  for (std::size_t i = 0; i < rep.runs->size(); ++i)
-    if (auto r = recordAt(rep, i); !r.is_null()) runs.push_back(std::move(r));
-  j["runs"] = std::move(runs);
-  if (rep.motion) j["trajectory"] = motionJson(rep.scene->robot, *rep.motion);
-  return j;
-}
-
 void writeSceneResult(const std::string& path, const SceneReport& rep) {
   AtomicFileWriter out(path);
   std::string head = app::jsonText(resultHead(rep), 1);  // "{\n \"key\": ...\n}"

@@ -74,10 +74,8 @@ struct SceneReport {
 nlohmann::json runJson(const Robot& robot, const std::string& solver, const SceneRun& run, bool with_backbone = true);
 // The scene's goal, obstacles (with poses, for the figure) and start backbone.
 nlohmann::json sceneGeometryJson(const Scene& scene);
-// The whole result file as one value (small batches; tests).
-nlohmann::json sceneResultJson(const SceneReport& report);
-// The same, streamed to `path` atomically one run record at a time (never one value holding
-// every run): complete or not there at all. Invalid UTF-8 in strings becomes U+FFFD.
+// The whole result file, streamed to `path` atomically one run record at a time (never one
+// value holding every run): complete or not there at all. Invalid UTF-8 becomes U+FFFD.
 void writeSceneResult(const std::string& path, const SceneReport& report);
 
 // A few lines for a terminal: one line per run when there are at most `per_run_limit` runs,

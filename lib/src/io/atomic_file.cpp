@@ -176,8 +176,11 @@ void AtomicFileWriter::abandon(const char* what, int err) {
 }
 
 void AtomicFileWriter::flushBuffer() {
-  const char* data = buffer_.data();
-  std::size_t left = buffer_.size();
+  writeAll(buffer_.data(), buffer_.size());
+  buffer_.clear();
+}
+
+void AtomicFileWriter::writeAll(const char* data, std::size_t left) {
   while (left > 0) {
     const ssize_t n = ::write(fd_, data, left);
     if (n < 0) {
@@ -188,17 +191,13 @@ void AtomicFileWriter::flushBuffer() {
     left -= static_cast<std::size_t>(n);
     written_ += static_cast<std::size_t>(n);
   }
-  buffer_.clear();
 }
 
 void AtomicFileWriter::append(std::string_view chunk) {
   if (fd_ < 0) throw Error("cannot write '" + path_ + "': the file was already committed or abandoned");
   if (buffer_.size() + chunk.size() > kBufferBytes) flushBuffer();
   if (chunk.size() >= kBufferBytes) {  // large: straight through, no copy
-    buffer_.assign(chunk.data(), chunk.size());
-    flushBuffer();
-    buffer_.shrink_to_fit();
-    buffer_.reserve(kBufferBytes);
+    writeAll(chunk.data(), chunk.size());
   } else {
     buffer_.append(chunk.data(), chunk.size());
   }

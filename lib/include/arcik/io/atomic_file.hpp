@@ -48,6 +48,7 @@ class AtomicFileWriter {
 
  private:
   void flushBuffer();
+  void writeAll(const char* data, std::size_t size);  // to the temporary, retrying short writes
   [[noreturn]] void abandon(const char* what, int err);
 
   std::string path_, tmp_, buffer_;
