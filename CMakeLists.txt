@@ -1,4 +1,4 @@
-cmake_minimum_required(VERSION 3.16)
+cmake_minimum_required(VERSION 3.19)
 project(arcik VERSION 0.1.0 LANGUAGES CXX
         DESCRIPTION "Collision-aware inverse kinematics and motion planning for continuum robots")
 
@@ -35,18 +35,57 @@ if(ARCIK_BUILD_FUZZERS)
 endif()
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
-find_package(yaml-cpp REQUIRED)
 find_package(Threads REQUIRED)
+find_package(yaml-cpp REQUIRED)
 find_package(ompl REQUIRED)
 # FCL 0.7 (Debian: brings ccd, octomap, Eigen); private: no FCL type appears in arcik's headers.
 find_package(fcl REQUIRED)
 
-file(GLOB_RECURSE ARCIK_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/lib/src/*.cpp)
-add_library(arcik ${ARCIK_SOURCES})
-add_library(arcik::arcik ALIAS arcik)
-target_include_directories(arcik PUBLIC
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/lib/include>
-  $<INSTALL_INTERFACE:include>)
+# The library in four components (README "Installing"), each a static library by default:
+#   arcik::core       model, kinematics, cost, ik              Eigen, Threads
+#   arcik::collision  collision world, penalty, collision-aware IK   core; FCL private
+#   arcik::planning   OMPL bridge                              collision; OMPL public
+#   arcik::io         scene files, atomic outputs              planning; yaml-cpp private
+#   arcik::arcik      all four
+# A component is the folders below plus the explicit exceptions: files in a core folder that
+# include collision/ belong to arcik::collision, so core never needs FCL.
+set(ARCIK_SRC ${CMAKE_CURRENT_SOURCE_DIR}/lib/src)
+set(ARCIK_CORE_DIRS model kinematics cost ik)
+set(ARCIK_COLLISION_DIRS collision)
+set(ARCIK_PLANNING_DIRS planning)
+set(ARCIK_IO_DIRS io analysis)
+set(ARCIK_COLLISION_FILES ik/collision_aware.cpp cost/collision_penalty.cpp)
+set(ARCIK_COMPONENTS core collision planning io)
+
+set(_arcik_assigned "")
+foreach(_c IN LISTS ARCIK_COMPONENTS)
+  string(TOUPPER ${_c} _C)
+  set(ARCIK_${_C}_SOURCES "")
+  foreach(_d IN LISTS ARCIK_${_C}_DIRS)
+    file(GLOB_RECURSE _found CONFIGURE_DEPENDS ${ARCIK_SRC}/${_d}/*.cpp)
+    list(APPEND ARCIK_${_C}_SOURCES ${_found})
+  endforeach()
+endforeach()
+file(GLOB _top CONFIGURE_DEPENDS ${ARCIK_SRC}/*.cpp)  # errors, seeds, ...: used by every layer
+list(APPEND ARCIK_CORE_SOURCES ${_top})
+foreach(_f IN LISTS ARCIK_COLLISION_FILES)
+  if(EXISTS ${ARCIK_SRC}/${_f})
+    list(REMOVE_ITEM ARCIK_CORE_SOURCES ${ARCIK_SRC}/${_f})
+    list(APPEND ARCIK_COLLISION_SOURCES ${ARCIK_SRC}/${_f})
+  endif()
+endforeach()
+# Every source in exactly one component: a new folder must be placed above.
+file(GLOB_RECURSE _all CONFIGURE_DEPENDS ${ARCIK_SRC}/*.cpp)
+foreach(_c IN LISTS ARCIK_COMPONENTS)
+  string(TOUPPER ${_c} _C)
+  list(APPEND _arcik_assigned ${ARCIK_${_C}_SOURCES})
+endforeach()
+list(REMOVE_DUPLICATES _arcik_assigned)
+list(REMOVE_ITEM _all ${_arcik_assigned})
+if(_all)
+  message(FATAL_ERROR "arcik: sources in no component (add their folder to ARCIK_<C>_DIRS): ${_all}")
+endif()
+
 # OMPL 1.5 ships no imported target: its planning types are part of arcik's public API. Its
 # OMPL_LIBRARIES also names Boost and ODE development libraries that libompl.so already links
 # itself; linking libompl alone spares users those -dev packages.
@@ -54,8 +93,42 @@ target_include_directories(arcik PUBLIC
 # and in the installed arcikConfig.cmake alike.
 include(cmake/ArcikOmpl.cmake)
 arcik_ompl_target()
-target_link_libraries(arcik PUBLIC Eigen3::Eigen Threads::Threads ompl::ompl PRIVATE yaml-cpp fcl)
-target_compile_options(arcik PRIVATE -Wall -Wextra -Wpedantic)
+
+# -march=native (ARCIK_NATIVE) is a build-tree flag: PRIVATE to the components and passed to
+# this tree's programs and tests through arcik_build_flags, which is not exported. Eigen's
+# fixed-size types change their alignment with the ISA, so whatever is linked against a
+# native build must be compiled with the same flag (the installed config says so).
+add_library(arcik_build_flags INTERFACE)
+if(ARCIK_NATIVE)
+  target_compile_options(arcik_build_flags INTERFACE -march=native)
+endif()
+
+foreach(_c IN LISTS ARCIK_COMPONENTS)
+  string(TOUPPER ${_c} _C)
+  add_library(arcik_${_c} ${ARCIK_${_C}_SOURCES})
+  add_library(arcik::${_c} ALIAS arcik_${_c})
+  target_include_directories(arcik_${_c} PUBLIC
+    $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/lib/include>
+    $<INSTALL_INTERFACE:include>)
+  target_include_directories(arcik_${_c} PRIVATE ${ARCIK_SRC})
+  target_compile_options(arcik_${_c} PRIVATE -Wall -Wextra -Wpedantic)
+  target_link_libraries(arcik_${_c} PRIVATE $<BUILD_INTERFACE:arcik_build_flags>)
+  set_target_properties(arcik_${_c} PROPERTIES EXPORT_NAME ${_c} POSITION_INDEPENDENT_CODE ON)
+endforeach()
+target_link_libraries(arcik_core PUBLIC Eigen3::Eigen Threads::Threads)
+target_link_libraries(arcik_collision PUBLIC arcik_core PRIVATE fcl)
+target_link_libraries(arcik_planning PUBLIC arcik_collision ompl::ompl)
+target_link_libraries(arcik_io PUBLIC arcik_planning PRIVATE yaml-cpp)
+
+# The umbrella. Its one header-only source makes it a build target (`--target arcik` builds
+# every component).
+add_library(arcik INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/lib/include/arcik/errors.hpp)
+add_library(arcik::arcik ALIAS arcik)
+target_link_libraries(arcik INTERFACE arcik_core arcik_collision arcik_planning arcik_io
+                      $<BUILD_INTERFACE:arcik_build_flags>)
+add_dependencies(arcik arcik_core arcik_collision arcik_planning arcik_io)
+set_target_properties(arcik PROPERTIES EXPORT_NAME arcik)
+
 # The batched FK (forward_kinematics.cpp) chooses between series and ratio forms by selects;
 # GCC turns those into vector blends only when it may evaluate both arms, which
 # -fno-trapping-math allows. It changes no value: arcik never reads floating-point exception flags.
@@ -69,21 +142,37 @@ set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/lib/src/kinematics/forwa
 # instruction only when sqrt need not set errno. arcik never reads errno.
 set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/lib/src/ik/solvers/ga.cpp
                             PROPERTIES COMPILE_OPTIONS "-fno-math-errno;-fno-trapping-math")
-if(ARCIK_NATIVE)
-  target_compile_options(arcik PUBLIC -march=native)
-endif()
-set_target_properties(arcik PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
-# Installation: headers, the library and arcikConfig.cmake, so that other projects use
-#   find_package(arcik REQUIRED)  and  target_link_libraries(app PRIVATE arcik::arcik)
+# The version the programs print (plan_scene --version): the project version and, when the
+# source is a git checkout, `git describe` as of configure time.
+set(ARCIK_GIT_DESCRIBE "")
+find_package(Git QUIET)
+if(GIT_FOUND)
+  execute_process(COMMAND ${GIT_EXECUTABLE} -C ${CMAKE_CURRENT_SOURCE_DIR} describe --always --dirty --tags
+                  OUTPUT_VARIABLE ARCIK_GIT_DESCRIBE OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+endif()
+
+# Installation: headers, the components and arcikConfig.cmake, so that other projects use
+#   find_package(arcik REQUIRED)                   target_link_libraries(app PRIVATE arcik::arcik)
+#   find_package(arcik REQUIRED COMPONENTS core)   target_link_libraries(app PRIVATE arcik::core)
+# One export set per component: the config loads only the requested ones (and what they need),
+# and looks for a component's dependencies only then.
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
-set_target_properties(arcik PROPERTIES EXPORT_NAME arcik)
-install(TARGETS arcik EXPORT arcikTargets
-        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
-install(DIRECTORY lib/include/arcik DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 set(ARCIK_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/arcik)
-install(EXPORT arcikTargets NAMESPACE arcik:: DESTINATION ${ARCIK_CMAKE_DIR})
+foreach(_c IN LISTS ARCIK_COMPONENTS)
+  install(TARGETS arcik_${_c} EXPORT arcik_${_c}_targets
+          ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+  install(EXPORT arcik_${_c}_targets NAMESPACE arcik:: FILE arcik_${_c}_targets.cmake DESTINATION ${ARCIK_CMAKE_DIR})
+endforeach()
+install(TARGETS arcik EXPORT arcik_targets)
+install(EXPORT arcik_targets NAMESPACE arcik:: FILE arcik_targets.cmake DESTINATION ${ARCIK_CMAKE_DIR})
+install(DIRECTORY lib/include/arcik DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+if(BUILD_SHARED_LIBS)
+  set(ARCIK_STATIC OFF)
+else()
+  set(ARCIK_STATIC ON)
+endif()
 configure_package_config_file(cmake/arcikConfig.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/arcikConfig.cmake
                               INSTALL_DESTINATION ${ARCIK_CMAKE_DIR})
 write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/arcikConfigVersion.cmake
@@ -91,6 +180,11 @@ write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/arcikConfigVersion.
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/arcikConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/arcikConfigVersion.cmake
               cmake/ArcikOmpl.cmake
         DESTINATION ${ARCIK_CMAKE_DIR})
+# The programs' data, found relative to the executable (apps/app_support.hpp): the figure
+# scripts and the scenes the programs default to.
+file(GLOB ARCIK_SCRIPTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/scripts/*.py)
+install(PROGRAMS ${ARCIK_SCRIPTS} DESTINATION ${CMAKE_INSTALL_DATADIR}/arcik/scripts)
+install(DIRECTORY scenes/ DESTINATION ${CMAKE_INSTALL_DATADIR}/arcik/scenes)
 
 if(ARCIK_BUILD_APPS)
   add_subdirectory(apps)
@@ -99,6 +193,7 @@ endif()
 if(ARCIK_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+  add_subdirectory(tests/install)
 endif()
 
 if(ARCIK_BUILD_FUZZERS)

@@ -5,14 +5,21 @@ find_package(nlohmann_json 3 REQUIRED)
 add_library(arcik_app_support STATIC interruption.cpp app_support.cpp)
 target_link_libraries(arcik_app_support PUBLIC arcik::arcik nlohmann_json::nlohmann_json)
 target_compile_options(arcik_app_support PRIVATE -Wall -Wextra -Wpedantic)
-target_compile_definitions(arcik_app_support PRIVATE ARCIK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_compile_definitions(arcik_app_support PRIVATE
+  ARCIK_VERSION="${PROJECT_VERSION}" ARCIK_GIT_DESCRIBE="${ARCIK_GIT_DESCRIBE}")
+# The programs find their scripts and scenes in <exe>/../share/arcik (app_support.hpp): in the
+# build tree, links to the source tree's folders; installed, copies (top CMakeLists.txt).
+get_filename_component(ARCIK_BUILD_DATA_DIR ${CMAKE_CURRENT_BINARY_DIR}/../share/arcik ABSOLUTE)
+file(MAKE_DIRECTORY ${ARCIK_BUILD_DATA_DIR})
+foreach(_d scripts scenes)
+  file(CREATE_LINK ${PROJECT_SOURCE_DIR}/${_d} ${ARCIK_BUILD_DATA_DIR}/${_d} SYMBOLIC)
+endforeach()
 
 # Experiments 1 and 2 of the paper (docs/experiments.md).
 add_executable(paper_experiments paper_experiments.cpp experiment_report.cpp)
 target_link_libraries(paper_experiments PRIVATE arcik_app_support CLI11::CLI11)
 target_compile_options(paper_experiments PRIVATE -Wall -Wextra -Wpedantic)
 target_compile_definitions(paper_experiments PRIVATE
-  ARCIK_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   ARCIK_BUILD_TYPE="${CMAKE_BUILD_TYPE}"
   ARCIK_VERSION="${PROJECT_VERSION}")
 
@@ -20,7 +27,6 @@ target_compile_definitions(paper_experiments PRIVATE
 add_library(arcik_scene_report STATIC scene_report.cpp)
 target_link_libraries(arcik_scene_report PUBLIC arcik_app_support)
 target_compile_options(arcik_scene_report PRIVATE -Wall -Wextra -Wpedantic)
-target_compile_definitions(arcik_scene_report PRIVATE ARCIK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 add_executable(plan_scene plan_scene.cpp)
 target_link_libraries(plan_scene PRIVATE arcik_scene_report CLI11::CLI11)
@@ -29,13 +35,11 @@ target_compile_options(plan_scene PRIVATE -Wall -Wextra -Wpedantic)
 add_executable(confined_experiment confined_experiment.cpp)
 target_link_libraries(confined_experiment PRIVATE arcik_scene_report CLI11::CLI11)
 target_compile_options(confined_experiment PRIVATE -Wall -Wextra -Wpedantic)
-target_compile_definitions(confined_experiment PRIVATE ARCIK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 # Experiment 2 as a motion among obstacles: continuity of independent vs closest-to-previous IK.
 add_executable(trajectory_experiment trajectory_experiment.cpp)
 target_link_libraries(trajectory_experiment PRIVATE arcik_scene_report CLI11::CLI11)
 target_compile_options(trajectory_experiment PRIVATE -Wall -Wextra -Wpedantic)
-target_compile_definitions(trajectory_experiment PRIVATE ARCIK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 # Performance benchmarks (docs/performance.md): a small harness of its own, see harness.hpp.
 # pagmo2 side by side (section 3) when ARCIK_WITH_PAGMO is ON, or AUTO and pagmo is found.
@@ -57,8 +61,7 @@ target_compile_definitions(arcik_bench PRIVATE
   ARCIK_BENCH_COMPILER="${CMAKE_CXX_COMPILER_ID} ${CMAKE_CXX_COMPILER_VERSION}"
   ARCIK_BENCH_BUILD_TYPE="${CMAKE_BUILD_TYPE}"
   ARCIK_BENCH_FLAGS="${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${ARCIK_BUILD_TYPE_UPPER}}"
-  ARCIK_BENCH_NATIVE="${ARCIK_BENCH_NATIVE}"
-  ARCIK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  ARCIK_BENCH_NATIVE="${ARCIK_BENCH_NATIVE}")
 if(NOT ARCIK_WITH_PAGMO STREQUAL "OFF")
   if(ARCIK_WITH_PAGMO STREQUAL "ON")
     find_package(pagmo REQUIRED)
@@ -80,3 +83,12 @@ if(NOT ARCIK_WITH_PAGMO STREQUAL "OFF")
     message(STATUS "arcik: pagmo2 not found: arcik_bench without the pagmo comparison")
   endif()
 endif()
+
+# cmake --install: the programs into bin/ (their data into share/arcik, top CMakeLists.txt).
+# arcik_bench only with ARCIK_INSTALL_BENCH (a developer's tool).
+option(ARCIK_INSTALL_BENCH "Install arcik_bench with the other programs" OFF)
+set(ARCIK_INSTALLED_PROGRAMS plan_scene paper_experiments confined_experiment trajectory_experiment)
+if(ARCIK_INSTALL_BENCH)
+  list(APPEND ARCIK_INSTALLED_PROGRAMS arcik_bench)
+endif()
+install(TARGETS ${ARCIK_INSTALLED_PROGRAMS} RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -5,6 +5,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <chrono>
 #include <cmath>
@@ -84,9 +85,49 @@ std::string jsonText(const nlohmann::json& j, int indent) {
 
 std::string pythonInterpreter() { return ::access("/usr/bin/python3", X_OK) == 0 ? "/usr/bin/python3" : "python3"; }
 
+std::string dataDir() {
+  std::error_code ec;
+  const std::filesystem::path exe = std::filesystem::read_symlink("/proc/self/exe", ec);
+  const std::filesystem::path bin = ec ? std::filesystem::current_path(ec) : exe.parent_path();
+  return (bin.parent_path() / "share" / "arcik").string();
+}
+
 std::string scriptPath(const std::string& name) {
   const char* dir = std::getenv("ARCIK_SCRIPTS_DIR");
-  return std::string(dir && *dir ? dir : ARCIK_SOURCE_DIR "/scripts") + "/" + name;
+  return (dir && *dir ? std::string(dir) : dataDir() + "/scripts") + "/" + name;
+}
+
+std::string scenePath(const std::string& name) { return dataDir() + "/scenes/" + name; }
+
+std::string versionText(const std::string& program) {
+  const std::string git = ARCIK_GIT_DESCRIBE;
+  return program + " (arcik) " ARCIK_VERSION + (git.empty() ? "" : " (git " + git + ")");
+}
+
+std::string didYouMean(const std::string& word, const std::vector<std::string>& known) {
+  // Levenshtein distance, one row at a time.
+  auto distance = [](const std::string& a, const std::string& b) {
+    std::vector<std::size_t> row(b.size() + 1);
+    for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
+    for (std::size_t i = 1; i <= a.size(); ++i) {
+      std::size_t diag = row[0];
+      row[0] = i;
+      for (std::size_t j = 1; j <= b.size(); ++j) {
+        const std::size_t up = row[j];
+        row[j] = std::min({row[j] + 1, row[j - 1] + 1, diag + (a[i - 1] == b[j - 1] ? 0 : 1)});
+        diag = up;
+      }
+    }
+    return row[b.size()];
+  };
+  const std::string w = word.substr(0, 64);
+  std::size_t best = std::numeric_limits<std::size_t>::max();
+  std::string nearest;
+  for (const std::string& k : known) {
+    const std::size_t d = distance(w, k);
+    if (d < best) best = d, nearest = k;
+  }
+  return !nearest.empty() && best <= std::max<std::size_t>(2, w.size() / 3) ? " (did you mean '" + nearest + "'?)" : "";
 }
 
 ScriptOutcome runScript(const std::vector<std::string>& args, bool quiet, const Interruption& stop) {

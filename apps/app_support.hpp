@@ -54,8 +54,22 @@ ScriptOutcome runScript(const std::vector<std::string>& argv, bool quiet, const 
 
 // /usr/bin/python3 when executable, else python3 on PATH.
 std::string pythonInterpreter();
+// The programs' data folder, share/arcik beside the running program: <exe dir>/../share/arcik
+// (from /proc/self/exe). `cmake --install` puts the figure scripts and the scenes there; the
+// build tree links build/share/arcik/{scripts,scenes} to the source tree. So an installed
+// prefix can be moved, and no program has a source path compiled in.
+std::string dataDir();
 // A script of scripts/: $ARCIK_SCRIPTS_DIR/<name> when that variable is set (tests use a fake
-// plotter), else the source tree's.
+// plotter), else dataDir()/scripts/<name>.
 std::string scriptPath(const std::string& name);
+// A bundled scene: dataDir()/scenes/<name>.
+std::string scenePath(const std::string& name);
+
+// "<program> (arcik) 0.1.0" and, when the source was a git checkout at configure time,
+// " (git <describe>)"; no path.
+std::string versionText(const std::string& program);
+// " (did you mean 'x'?)" for the known name nearest to `word` in edit distance, when it is
+// close enough (at most 2 edits, or a third of the word); "" otherwise.
+std::string didYouMean(const std::string& word, const std::vector<std::string>& known);
 
 }  // namespace arcik::app

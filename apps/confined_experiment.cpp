@@ -53,7 +53,7 @@ constexpr Config kConfigs[] = {
 int run(int argc, char** argv) {
   CLI::App app{"Experiment 3 of Djedili et al. (IK in a confined environment, Fig. 5): random runs with and "
                "without the collision penalty; JSON results, a Markdown table and figures."};
-  std::string scene_path = std::string(ARCIK_SOURCE_DIR) + "/scenes/paper_confined.yaml";
+  std::string scene_path = arcik::app::scenePath("paper_confined.yaml");
   std::string out_dir = "out/experiment3";
   std::string runs_text = "50", seed_text, records_text;
   bool no_figures = false, quiet = false;
@@ -134,6 +134,7 @@ int run(int argc, char** argv) {
     report.exit_status = report.summary.successes > 0 ? 0 : 3;
     report.command_line = command_line;
     report.label = c.label;
+    report.program = kProgram;
     report.runs_requested = runs;
     report.records = records;
     if (!c.penalize && std::string(c.solver) == "pso") pso_free_collisions = runs - report.summary.collision_free;

@@ -99,14 +99,14 @@ nlohmann::json recordsJson(const Robot& robot, const std::vector<SolveRecord>& r
   const auto names = robot.variableNames();
   nlohmann::json a = nlohmann::json::array();
   for (const auto& r : records) {
-    nlohmann::json theta = nlohmann::json::object();
-    for (int i = 0; i < r.result.theta.size(); ++i) theta[names[static_cast<std::size_t>(i)]] = r.result.theta[i];
+    nlohmann::json q = nlohmann::json::object();  // every variable, by name
+    for (int i = 0; i < r.result.theta.size(); ++i) q[names[static_cast<std::size_t>(i)]] = r.result.theta[i];
     a.push_back({{"solver", r.solver},
                  {"t", r.point},
                  {"run", r.run},
                  {"seed", r.seed},
                  {"target", {r.target.x(), r.target.y(), r.target.z()}},
-                 {"theta", theta},
+                 {"q", q},
                  {"tip", {r.result.tip.x(), r.result.tip.y(), r.result.tip.z()}},
                  {"error_mm", r.result.error_mm},
                  {"time_ms", r.result.time_ms},

@@ -31,6 +31,7 @@
 #include "arcik/ik/solver_factory.hpp"
 #include "arcik/io/atomic_file.hpp"
 #include "arcik/io/scene.hpp"
+#include "arcik/planning/planner_factory.hpp"
 #include "scene_report.hpp"
 
 namespace {
@@ -71,7 +72,7 @@ class Progress {
 int run(int argc, char** argv) {
   CLI::App app{"Collision-aware inverse kinematics on a scene file: solves for the scene's goal, prints a "
                "summary, writes a JSON result and a 3D figure (docs/plan_scene.md)."};
-  std::string scene_path, solver_name, out, figure, seed_text, runs_text = "1", time_limit_text = "0", records_text;
+  std::string scene_path, solver_name, planner_name, out, figure, seed_text, runs_text = "1", time_limit_text = "0", records_text;
   bool no_penalty = false, no_figure = false, quiet = false, require_all = false, no_plan = false;
   app.add_option("scene", scene_path, "scene file (YAML, docs/scene_format.md)")->required();
   app.add_option("--solver", solver_name, "solver name (default: the scene's, else pso_lm)");
@@ -81,6 +82,13 @@ int run(int argc, char** argv) {
   app.add_option("--records", records_text,
                  "per-run detail in the JSON: summary (none), runs (no backbones), full (default: full up to 1000 "
                  "runs, else runs)");
+  app.add_option("--planner", planner_name, "OMPL planner for the scene's planning section (default: the scene's)");
+  // --version and --list-planners print and exit 0 (CLI::Success) before the scene is required.
+  app.set_version_flag("--version", arcik::app::versionText(kProgram));
+  app.add_flag_callback("--list-planners", [] {
+    for (const auto& p : arcik::plannerNames()) std::printf("%s\n", p.c_str());
+    throw CLI::Success();
+  }, "print the OMPL planners --planner and scene files accept, and exit");
   app.add_option("--out", out, "JSON result (default out/<scene name>.json)");
   app.add_option("--figure", figure, "PNG figure (default out/<scene name>.png)");
   app.add_flag("--no-figure", no_figure, "do not draw the figure");
@@ -95,7 +103,7 @@ int run(int argc, char** argv) {
   app.add_flag("--quiet", quiet, "no summary on stdout, no progress or notes on stderr");
   try {
     app.parse(argc, argv);
-  } catch (const CLI::CallForHelp& e) {
+  } catch (const CLI::Success& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
     throw BadInput(e.what());
@@ -117,8 +125,19 @@ int run(int argc, char** argv) {
       throw BadInput("--solver: unknown solver '" + solver_name + "' (known: " + list + ")");
     }
   }
+  if (!planner_name.empty()) {
+    planner_name = lower(planner_name);
+    const auto known = arcik::plannerNames();
+    if (std::find(known.begin(), known.end(), planner_name) == known.end())
+      throw BadInput("--planner: unknown planner '" + planner_name.substr(0, 40) + "'" +
+                     arcik::app::didYouMean(planner_name, known) + " (plan_scene --list-planners lists them)");
+  }
 
-  const arcik::Scene scene = arcik::loadScene(scene_path);
+  arcik::Scene scene = arcik::loadScene(scene_path);
+  if (!planner_name.empty()) {
+    if (!scene.planning.enabled) throw BadInput("--planner: " + scene_path + " has no planning section");
+    scene.planning.options.planner = planner_name;  // recorded in the JSON as the planner used
+  }
   const std::string stem = std::filesystem::path(scene_path).stem().string();
   if (out.empty()) out = "out/" + stem + ".json";
   if (figure.empty()) figure = "out/" + stem + ".png";

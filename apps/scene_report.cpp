@@ -81,6 +81,44 @@ nlohmann::json summaryJson(const Summary& s) {
           {"max", s.max},     {"q1", s.q1},         {"q3", s.q3},         {"stddev", s.stddev}};
 }
 
+nlohmann::json solveOptionsJson(const SolveOptions& o) {
+  return {{"population", o.population},
+          {"iterations", o.iterations},
+          {"max_evaluations", o.max_evaluations},
+          {"time_limit_ms", o.time_limit_ms},
+          {"stop_at_tolerance", o.stop_at_tolerance},
+          {"tolerance_mm", o.tolerance_mm},
+          {"seed", o.seed}};
+}
+
+// The scene's planning section as the planner ran it (plan_scene --planner overrides the name).
+nlohmann::json planningJson(const PlanningSpec& p, bool planned) {
+  const PlannerOptions& o = p.options;
+  nlohmann::json waypoints = nlohmann::json::array();
+  for (const auto& w : p.waypoints) waypoints.push_back(vec3(w));
+  return {{"planned", planned},
+          {"planner", o.planner},
+          {"time_limit_s", o.time_limit_s},
+          {"stop_at_first_solution", o.stop_at_first_solution},
+          {"simplify", o.simplify},
+          {"waypoint_spacing_rad", o.waypoint_spacing_rad},
+          {"motion_tolerance_mm", o.motion_tolerance_mm},
+          {"lazy_goal", o.lazy_goal},
+          {"goal", {{"tolerance_mm", o.goal.tolerance_mm},
+                    {"max_samples", o.goal.max_samples},
+                    {"max_attempts", o.goal.max_attempts},
+                    {"min_separation", o.goal.min_separation},
+                    {"seed", o.goal.seed},
+                    {"solve", solveOptionsJson(o.goal.solve)}}},
+          {"waypoints", std::move(waypoints)},
+          {"chain", {{"closest_to_previous", p.chain.closest_to_previous},
+                     {"closeness_weight", p.chain.closeness_weight},
+                     {"candidates", p.chain.candidates},
+                     {"penalize_collisions", p.chain.penalize_collisions},
+                     {"solve", solveOptionsJson(p.chain.solve)}}},
+          {"seed", p.seed}};
+}
+
 std::string clearanceText(double c) { return std::isfinite(c) ? fmt("%.3f", c) + " mm" : "none"; }
 
 }  // namespace
@@ -103,7 +141,7 @@ nlohmann::json runJson(const Robot& robot, const std::string& solver, const Scen
           {"success", r.success},
           {"collision_free", r.collision_free},
           {"within_tolerance", run.within_tolerance},
-          {"theta", vec(r.ik.theta)},
+          {"q", vec(r.ik.theta)},
           {"tip", vec3(r.ik.tip)},
           {"error_mm", r.ik.error_mm},
           {"clearance_mm", finiteOrNull(r.clearance_mm)},
@@ -125,7 +163,8 @@ nlohmann::json sceneGeometryJson(const Scene& scene) {
   nlohmann::json obstacles = nlohmann::json::array();
   for (const Obstacle& o : scene.obstacles) obstacles.push_back(obstacleJson(o));
   j["obstacles"] = std::move(obstacles);
-  j["start"] = {{"theta", vec(scene.start)}, {"backbone", backbone(scene.robot, scene.start)}};
+  j["variables"] = scene.robot.variableNames();
+  j["start"] = {{"q", vec(scene.start)}, {"backbone", backbone(scene.robot, scene.start)}};
   return j;
 }
 
@@ -157,7 +196,8 @@ nlohmann::json resultHead(const SceneReport& rep) {
   const SceneRunPlan& plan = *rep.plan;
   const Robot& robot = scene.robot;
   nlohmann::json j;
-  j["program"] = "plan_scene";
+  j["schema_version"] = kSceneResultSchemaVersion;
+  j["program"] = rep.program;
   j["scene"] = scene.path;
   if (!rep.label.empty()) j["label"] = rep.label;
   j["command_line"] = rep.command_line;
@@ -169,7 +209,8 @@ nlohmann::json resultHead(const SceneReport& rep) {
                   {"max_evaluations", plan.options.max_evaluations},
                   {"time_limit_ms", plan.options.time_limit_ms},
                   {"stop_at_tolerance", plan.options.stop_at_tolerance},
-                  {"tolerance_mm", plan.options.tolerance_mm}};
+                  {"tolerance_mm", plan.options.tolerance_mm},
+                  {"initial_guess", plan.options.initial_guess ? vec(*plan.options.initial_guess) : nlohmann::json(nullptr)}};
   j["collision"] = {{"safety_margin", scene.collision.safety_margin},
                     {"penalty_weight", scene.collision.penalty_weight},
                     {"capsules_per_section", scene.collision.capsules_per_section},
@@ -177,13 +218,16 @@ nlohmann::json resultHead(const SceneReport& rep) {
   nlohmann::json sections = nlohmann::json::array();
   for (const Section& s : robot.sections())
     sections.push_back({{"length", s.length}, {"phi", s.phi}, {"theta_min", s.theta_min}, {"theta_max", s.theta_max},
-                        {"phi_free", s.phi_free}, {"radius", s.radius}});
-  j["robot"] = {{"name", robot.name()}, {"variables", robot.variableNames()}, {"sections", sections}};
+                        {"phi_free", s.phi_free}, {"phi_min", s.phi_min}, {"phi_max", s.phi_max}, {"radius", s.radius}});
+  j["robot"] = {{"name", robot.name()}, {"sections", sections}};
   j.update(sceneGeometryJson(scene));
+  j["planning"] = scene.planning.enabled ? planningJson(scene.planning, rep.motion != nullptr) : nlohmann::json(nullptr);
+  if (rep.motion && !scene.planning.waypoints.empty())  // as plan_scene runs the chain
+    j["planning"]["chain"]["penalize_collisions"] = plan.penalize && scene.collision.penalty_weight > 0.0;
 
   auto scratch = rep.setup->checker->makeScratch();
   const ClosestPair start_pair = rep.setup->checker->closestPair(scene.start, scratch);
-  j["start"] = {{"theta", vec(scene.start)},
+  j["start"] = {{"q", vec(scene.start)},
                 {"tip", vec3(tipPosition(robot, scene.start))},
                 {"collision_free", start_pair.distance > 0.0},
                 {"clearance_mm", finiteOrNull(start_pair.distance)},
@@ -295,7 +339,7 @@ nlohmann::json motionJson(const Robot& robot, const SceneMotion& m, int snapshot
   for (const auto& t : m.targets) targets.push_back(vec3(t));
   for (double d : m.joint_jumps_rad) jumps.push_back(d);
   for (std::size_t i = 0; i < m.waypoints.size(); ++i)
-    wps.push_back({{"theta", vec(m.waypoints[i])}, {"tip", vec3(m.tip_path[i])}});
+    wps.push_back({{"q", vec(m.waypoints[i])}, {"tip", vec3(m.tip_path[i])}});
   j["targets"] = std::move(targets);
   j["joint_jumps_rad"] = std::move(jumps);
   j["waypoints"] = std::move(wps);
@@ -379,7 +423,7 @@ std::string sceneSummaryText(const SceneReport& rep, int per_run_limit) {
   os << ", time median " << fmt("%.2f", s.time_ms.median) << " ms\n";
   if (s.best >= 0) {
     const SceneRun& b = runs[static_cast<std::size_t>(s.best)];
-    os << "  best: run " << b.run << ", theta [";
+    os << "  best: run " << b.run << ", q [";
     for (int i = 0; i < b.result.ik.theta.size(); ++i) os << (i ? ", " : "") << fmt("%.6f", b.result.ik.theta[i]);
     os << "] rad, tip [" << fmt("%.4f", b.result.ik.tip.x()) << ", " << fmt("%.4f", b.result.ik.tip.y()) << ", "
        << fmt("%.4f", b.result.ik.tip.z()) << "] mm\n";

@@ -14,6 +14,10 @@
 
 namespace arcik {
 
+// The result file's format (docs/plan_scene.md, docs/plan_scene_result.schema.json): raised when
+// a field is removed or changes meaning; added fields keep it.
+constexpr int kSceneResultSchemaVersion = 1;
+
 // Backbone points per section in the JSON (for the figure; ~3 mm apart on a 90 mm module).
 constexpr int kBackboneSamplesPerSection = 16;
 
@@ -38,7 +42,8 @@ SceneMotion sceneMotion(const PlanResult& plan, const Eigen::Vector3d& goal);
 SceneMotion sceneMotion(const Trajectory& trajectory, const Robot& robot);
 // JSON of the motion, with `snapshots` backbones evenly spaced along it (for the figure).
 nlohmann::json motionJson(const Robot& robot, const SceneMotion& motion, int snapshots = 12);
-// CSV, one time-ordered waypoint a line: index, s (path parameter in [0, 1]), theta..., tip.
+// CSV, one time-ordered waypoint a line: index, s (path parameter in [0, 1]), q (one column per
+// variable, named as Robot::variableNames), tip.
 std::string motionCsv(const Robot& robot, const SceneMotion& motion);
 
 // How much of every run the result file holds (--records): Summary none (the best run's record
@@ -53,6 +58,7 @@ bool parseRecordLevel(const std::string& text, RecordLevel& level);
 
 // Everything plan_scene writes about one batch of runs.
 struct SceneReport {
+  std::string program = "plan_scene";  // written as "program"
   const Scene* scene = nullptr;
   const SceneSetup* setup = nullptr;
   const SceneRunPlan* plan = nullptr;
@@ -68,7 +74,7 @@ struct SceneReport {
   RecordLevel records = RecordLevel::Full;
 };
 
-// One JSON record of a run: theta, tip, error_mm, collision_free, clearance_mm (null when
+// One JSON record of a run: q (every variable, named by the result's "variables"), tip, error_mm, collision_free, clearance_mm (null when
 // infinite), closest, time_ms, evaluations, iterations, objective, solver, seed, status,
 // success, within_tolerance, message, backbone (when `with_backbone`).
 nlohmann::json runJson(const Robot& robot, const std::string& solver, const SceneRun& run, bool with_backbone = true);

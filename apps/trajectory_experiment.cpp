@@ -49,7 +49,7 @@ std::string f3(double v) {
 
 int run(int argc, char** argv) {
   CLI::App app{"Experiment 2 as a motion among obstacles: independent vs closest-to-previous IK."};
-  std::string scene_path = std::string(ARCIK_SOURCE_DIR) + "/scenes/paper_line.yaml", out_dir = "out/trajectory";
+  std::string scene_path = arcik::app::scenePath("paper_line.yaml"), out_dir = "out/trajectory";
   std::string seeds_text = "10";
   bool quiet = false, no_figures = false;
   app.add_option("--scene", scene_path, "scene with a planning section and waypoints")->capture_default_str();

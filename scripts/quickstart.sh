@@ -19,6 +19,7 @@ jobs=${JOBS:-$(nproc 2>/dev/null || echo 2)}
 # Debian 12 packages arcik builds, tests and draws figures with.
 packages=(g++ cmake make pkg-config libeigen3-dev libyaml-cpp-dev libfcl-dev libccd-dev libompl-dev
           catch2 libcli11-dev nlohmann-json3-dev libbenchmark-dev python3-matplotlib python3-numpy
+          python3-jsonschema  # ctest plan_scene_result_schema: docs/plan_scene_result.schema.json
           clang-14 libclang-rt-14-dev)  # clang: the libFuzzer harnesses of the sanitize stage
 
 install_missing() {

@@ -3,7 +3,7 @@ include(Catch)
 
 # One test binary for the whole suite keeps link time low on 2 cores.
 file(GLOB_RECURSE ARCIK_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-list(FILTER ARCIK_TEST_SOURCES EXCLUDE REGEX "/o0/")  # a program of its own, below
+list(FILTER ARCIK_TEST_SOURCES EXCLUDE REGEX "/(o0|install)/")  # programs of their own (below; tests/install)
 add_executable(arcik_tests ${ARCIK_TEST_SOURCES})
 target_link_libraries(arcik_tests PRIVATE arcik::arcik Catch2::Catch2)
 target_include_directories(arcik_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

@@ -11,6 +11,7 @@
 #include "arcik/io/scene.hpp"
 #include "arcik/kinematics/forward_kinematics.hpp"
 #include "arcik/model/presets.hpp"
+#include "app_support.hpp"
 #include "sections.hpp"
 
 namespace arcik::bench {
@@ -57,7 +58,7 @@ void runCollision(Context& ctx) {
   const auto solver = makeSolver("pso_lm");
 
   // The confined scene, as plan_scene solves it: default solver, penalty on, 0.01 mm.
-  const Scene scene = loadScene(std::string(ARCIK_SOURCE_DIR) + "/scenes/paper_confined.yaml");
+  const Scene scene = loadScene(app::scenePath("paper_confined.yaml"));
   const SceneSetup setup = makeSceneSetup(scene);
   const int seeds = ctx.smoke ? 20 : 1000;
   const Outcome confined = solveMany(*solver, setup.problem, setup.checker, scene.solver.options, seeds, ctx.seed);

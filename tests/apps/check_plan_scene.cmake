@@ -15,7 +15,7 @@ function(run_plan expected_rc)
 endfunction()
 
 function(check_record json index solver)
-  foreach(key theta tip error_mm collision_free clearance_mm obstacle_clearance_mm time_ms evaluations solver seed
+  foreach(key q tip error_mm collision_free clearance_mm obstacle_clearance_mm time_ms evaluations solver seed
               status success within_tolerance backbone)
     string(JSON type ERROR_VARIABLE e TYPE "${json}" runs ${index} ${key})
     if(e)
@@ -26,10 +26,10 @@ function(check_record json index solver)
   if(NOT s STREQUAL solver)
     message(FATAL_ERROR "runs[${index}].solver is '${s}', expected '${solver}'")
   endif()
-  string(JSON n LENGTH "${json}" runs ${index} theta)
+  string(JSON n LENGTH "${json}" runs ${index} q)
   string(JSON b LENGTH "${json}" runs ${index} backbone)
   if(NOT n EQUAL 4 OR NOT b EQUAL 65)
-    message(FATAL_ERROR "runs[${index}]: theta has ${n} entries (4 expected), backbone ${b} points (65 expected)")
+    message(FATAL_ERROR "runs[${index}]: q has ${n} entries (4 expected), backbone ${b} points (65 expected)")
   endif()
 endfunction()
 
