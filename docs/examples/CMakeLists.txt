@@ -8,7 +8,9 @@ if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release)
 endif()
 
-find_package(arcik REQUIRED)
+# Only what the planner needs: arcik::planning brings arcik::collision and arcik::core (README
+# "Installing"); find_package(arcik) alone and arcik::arcik give every component.
+find_package(arcik REQUIRED COMPONENTS planning)
 
 add_executable(plan_with_arcik plan_with_arcik.cpp)
-target_link_libraries(plan_with_arcik PRIVATE arcik::arcik)
+target_link_libraries(plan_with_arcik PRIVATE arcik::planning)
