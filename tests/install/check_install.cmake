@@ -45,6 +45,14 @@ if(MODE STREQUAL "core")
     message(FATAL_ERROR "COMPONENTS collision was found without FCL (${rc}):\n${out}\n${err}")
   endif()
   message(STATUS "COMPONENTS collision without FCL: refused, as it should be")
+  # An unknown component is refused by name.
+  file(WRITE ${WORK}/probe2/CMakeLists.txt
+       "cmake_minimum_required(VERSION 3.19)\nproject(probe2 LANGUAGES CXX)\nfind_package(arcik REQUIRED COMPONENTS kinematics)\n")
+  execute_process(COMMAND ${CMAKE_COMMAND} -S ${WORK}/probe2 -B ${WORK}/probe2/build -DCMAKE_PREFIX_PATH=${WORK}/prefix
+                  RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  if(rc EQUAL 0 OR NOT "${out}${err}" MATCHES "unknown component 'kinematics'")
+    message(FATAL_ERROR "COMPONENTS kinematics was not refused by name (${rc}):\n${out}\n${err}")
+  endif()
   return()
 endif()
 
