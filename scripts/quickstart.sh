@@ -5,6 +5,8 @@
 #   scripts/quickstart.sh test       # every test (ctest); with CI=true also the sanitize stage
 #   scripts/quickstart.sh sanitize   # the Catch suite under ASan+UBSan, [threads] under TSan,
 #                                    # each fuzz harness for FUZZ_SECONDS (docs/hardening.md)
+#   scripts/quickstart.sh install [PREFIX]   # build and `cmake --install` into PREFIX (default
+#                                    # ./install): programs, scripts, scenes, library (README "Installing")
 #   scripts/quickstart.sh deps       # only install the Debian packages
 # Environment: BUILD_DIR (default build), JOBS (default nproc), ARCIK_CMAKE_ARGS (extra args),
 # FUZZ_SECONDS (default 30), CI (true: `test` runs `sanitize` after the tests).
@@ -86,6 +88,13 @@ sanitize() {
 
 case "$mode" in
   deps) install_missing ;;
+  install)
+    install_missing
+    configure_and_build
+    prefix=${2:-install}
+    cmake --install "$build" --prefix "$prefix" >/dev/null
+    echo "quickstart: installed into $prefix; the main job: $prefix/bin/plan_scene $prefix/share/arcik/scenes/paper_confined.yaml" >&2
+    ;;
   demo)
     install_missing
     configure_and_build --target plan_scene   # the demo needs only this program
@@ -110,5 +119,5 @@ case "$mode" in
     install_missing
     sanitize
     ;;
-  *) echo "usage: scripts/quickstart.sh demo|test|sanitize|deps" >&2; exit 2 ;;
+  *) echo "usage: scripts/quickstart.sh demo|test|sanitize|install [PREFIX]|deps" >&2; exit 2 ;;
 esac
