@@ -1,9 +1,12 @@
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 
+# The experiment loops and their statistics (apps/analysis/CMakeLists.txt).
+add_subdirectory(analysis)
+
 # What every program shares: stop requests, strict numbers, output checks, plotting scripts.
 add_library(arcik_app_support STATIC interruption.cpp app_support.cpp)
-target_link_libraries(arcik_app_support PUBLIC arcik::arcik nlohmann_json::nlohmann_json)
+target_link_libraries(arcik_app_support PUBLIC arcik::arcik arcik_analysis nlohmann_json::nlohmann_json)
 target_compile_options(arcik_app_support PRIVATE -Wall -Wextra -Wpedantic)
 target_compile_definitions(arcik_app_support PRIVATE ARCIK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 

@@ -17,7 +17,7 @@
 #include <iostream>
 #include <sstream>
 
-#include "arcik/analysis/scene_runs.hpp"
+#include "analysis/scene_runs.hpp"
 #include "arcik/errors.hpp"
 #include "arcik/io/atomic_file.hpp"
 #include "arcik/io/scene.hpp"

@@ -1,14 +1,14 @@
 #pragma once
 // The outputs of paper_experiments: CSV records, the JSON results file and the Markdown tables
 // with the paper's numbers beside arcik's. Presentation only; the run loops are in
-// arcik/analysis/experiments.hpp. Kept out of the library because it needs nlohmann_json and
+// apps/analysis/experiments.hpp. Kept out of the library because it needs nlohmann_json and
 // because the paper's reference numbers are about this program, not about the library.
 
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
-#include "arcik/analysis/experiments.hpp"
+#include "analysis/experiments.hpp"
 #include "arcik/model/robot.hpp"
 
 namespace arcik {

@@ -25,12 +25,13 @@
 #include <ompl/util/Console.h>
 #include <ompl/util/RandomNumbers.h>
 
-#include "arcik/analysis/scene_runs.hpp"
-#include "arcik/collision/collision_penalty.hpp"
+#include "analysis/scene_runs.hpp"
 #include "arcik/errors.hpp"
 #include "arcik/ik/solver_factory.hpp"
 #include "arcik/io/atomic_file.hpp"
 #include "arcik/io/scene.hpp"
+#include "arcik/planning/motion_planner.hpp"
+#include "arcik/planning/trajectory.hpp"
 #include "scene_report.hpp"
 
 namespace {
@@ -167,16 +168,14 @@ int run(int argc, char** argv) {
     const arcik::MotionPlanner planner(setup.checker, planner_options);
     std::shared_ptr<const arcik::Solver> ik = arcik::makeSolver(plan.solver);
     if (scene.planning.waypoints.empty()) {
-      arcik::IkProblem goal_problem = setup.problem;
-      if (plan.penalize && scene.collision.penalty_weight > 0.0)
-        goal_problem.addTerm(std::make_shared<arcik::CollisionPenalty>(setup.checker));
+      const arcik::IkProblem goal_problem = plan.penalize ? setup.problemWithPenalty() : setup.problem;
       motion = arcik::sceneMotion(planner.planToTarget(scene.start, goal_problem, ik), scene.goal.position);
     } else {
       std::vector<Eigen::Vector3d> targets = scene.planning.waypoints;
       targets.push_back(scene.goal.position);
       arcik::ChainOptions chain = scene.planning.chain;
       chain.penalize_collisions = plan.penalize && scene.collision.penalty_weight > 0.0;
-      motion = arcik::sceneMotion(planner.planThrough(scene.start, targets, ik, chain), scene.robot);
+      motion = arcik::sceneMotion(arcik::planThrough(planner, scene.start, targets, ik, chain), scene.robot);
     }
   }
 

@@ -100,7 +100,8 @@ nlohmann::json runJson(const Robot& robot, const std::string& solver, const Scen
           {"solver", solver},
           {"seed", run.seed},
           {"status", toString(r.ik.status)},
-          {"success", r.success},
+          {"success", r.success()},
+          {"outcome", toString(r.status)},
           {"collision_free", r.collision_free},
           {"within_tolerance", run.within_tolerance},
           {"theta", vec(r.ik.theta)},
@@ -262,8 +263,8 @@ SceneMotion sceneMotion(const PlanResult& plan, const Eigen::Vector3d& goal) {
 
 SceneMotion sceneMotion(const Trajectory& tr, const Robot& robot) {
   SceneMotion m;
-  m.success = tr.success;
-  m.status = tr.success ? "exact" : tr.interrupted ? "interrupted" : "failed";
+  m.success = tr.success();
+  m.status = toString(tr.status);
   for (const auto& seg : tr.segments)
     if (m.planner.find(seg.planner) == std::string::npos) m.planner += (m.planner.empty() ? "" : "+") + seg.planner;
   m.message = tr.message;
@@ -363,7 +364,7 @@ std::string sceneSummaryText(const SceneReport& rep, int per_run_limit) {
     for (const SceneRun& r : runs) {
       const auto& c = r.result;
       os << "  run " << r.run << " (seed " << r.seed << "): "
-         << (c.success ? "success" : !c.collision_free ? "COLLIDES" : "not within tolerance")
+         << (c.success() ? "success" : !c.collision_free ? "COLLIDES" : "not within tolerance")
          << (c.ik.status == SolveStatus::Cancelled ? " (stopped early)" : "")
          << ", error " << fmt("%.3g", c.ik.error_mm) << " mm, clearance " << clearanceText(c.clearance_mm)
          << " (obstacles " << clearanceText(r.obstacle_clearance_mm) << "), "

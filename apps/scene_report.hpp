@@ -1,15 +1,16 @@
 #pragma once
 // The outputs of plan_scene and confined_experiment: the result JSON (docs/plan_scene.md, read
 // by scripts/plot_scene.py), the human summary, the Markdown table row and the figure call.
-// Presentation only; the run loop is arcik/analysis/scene_runs.hpp. Kept out of the library
+// Presentation only; the run loop is apps/analysis/scene_runs.hpp. Kept out of the library
 // because it needs nlohmann_json.
 
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
-#include "arcik/analysis/scene_runs.hpp"
+#include "analysis/scene_runs.hpp"
 #include "arcik/io/scene.hpp"
+#include "arcik/planning/trajectory.hpp"
 #include "interruption.hpp"
 
 namespace arcik {

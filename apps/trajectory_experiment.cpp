@@ -21,12 +21,13 @@
 #include <ompl/util/RandomNumbers.h>
 #include <sstream>
 
-#include "arcik/analysis/statistics.hpp"
+#include "analysis/statistics.hpp"
 #include "arcik/errors.hpp"
 #include "arcik/ik/solver_factory.hpp"
 #include "arcik/io/atomic_file.hpp"
 #include "arcik/io/scene.hpp"
 #include "arcik/planning/motion_planner.hpp"
+#include "arcik/planning/trajectory.hpp"
 #include "scene_report.hpp"
 
 namespace {
@@ -101,11 +102,11 @@ int run(int argc, char** argv) {
       arcik::ChainOptions chain = scene.planning.chain;
       chain.closest_to_previous = m == 1;
       chain.solve.seed = static_cast<std::uint64_t>(s);
-      const arcik::Trajectory tr = planner.planThrough(scene.start, targets, ik, chain);
+      const arcik::Trajectory tr = arcik::planThrough(planner, scene.start, targets, ik, chain);
       ModeStats& st = modes[static_cast<std::size_t>(m)];
       ++st.runs;
       if (s == 1) st.first = arcik::sceneMotion(tr, scene.robot);
-      if (!tr.success) continue;
+      if (!tr.success()) continue;
       ++st.successes;
       st.max_jump.push_back(*std::max_element(tr.joint_jumps_rad.begin(), tr.joint_jumps_rad.end()));
       double sum = 0;

@@ -4,8 +4,13 @@ include(Catch)
 # One test binary for the whole suite keeps link time low on 2 cores.
 file(GLOB_RECURSE ARCIK_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 list(FILTER ARCIK_TEST_SOURCES EXCLUDE REGEX "/o0/")  # a program of its own, below
+# The experiment loops live with the programs (apps/analysis); without the apps, built here.
+if(NOT TARGET arcik_analysis)
+  add_subdirectory(${PROJECT_SOURCE_DIR}/apps/analysis ${CMAKE_CURRENT_BINARY_DIR}/analysis_lib)
+endif()
 add_executable(arcik_tests ${ARCIK_TEST_SOURCES})
 target_link_libraries(arcik_tests PRIVATE arcik::arcik Catch2::Catch2)
+target_link_libraries(arcik_tests PRIVATE arcik_analysis)
 target_include_directories(arcik_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(arcik_tests PRIVATE
   ARCIK_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
@@ -127,3 +132,10 @@ if(TARGET arcik_bench)
     set_tests_properties(plot_bench_figure PROPERTIES FIXTURES_REQUIRED bench_smoke LABELS bench)
   endif()
 endif()
+
+# The include graph against the layers (docs/architecture.md): model -> kinematics -> collision
+# -> cost -> ik -> planning -> io; no OMPL outside planning/, no FCL or yaml-cpp in installed
+# headers. The self-test shows each rule catching a made-up violation.
+add_test(NAME include_layers COMMAND python3 ${PROJECT_SOURCE_DIR}/scripts/check_layers.py ${PROJECT_SOURCE_DIR})
+add_test(NAME include_layers_self_test COMMAND python3 ${PROJECT_SOURCE_DIR}/scripts/check_layers.py --self-test)
+set_tests_properties(include_layers include_layers_self_test PROPERTIES LABELS layers)

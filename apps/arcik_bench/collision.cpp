@@ -3,7 +3,7 @@
 // target, to see how the cost grows with the number of obstacles (broad phase).
 #include <cmath>
 
-#include "arcik/analysis/scene_runs.hpp"
+#include "arcik/io/scene_setup.hpp"
 #include "arcik/ik/batch.hpp"
 #include "arcik/ik/collision_aware.hpp"
 #include "arcik/ik/rng.hpp"
@@ -29,7 +29,7 @@ Outcome solveMany(const Solver& solver, const IkProblem& problem, const std::sha
     const double t0 = nowNs();
     const CollisionAwareResult r = solveCollisionAware(solver, problem, checker, o, true);
     out.times.push_back(nowNs() - t0);
-    out.successes += r.success ? 1 : 0;
+    out.successes += r.success() ? 1 : 0;
     ++out.runs;
   }
   return out;
@@ -73,10 +73,11 @@ void runCollision(Context& ctx) {
   ctx.target("collision-aware, confined scene: median <= 1 ms", duration(tm), tm <= 1e6);
 
   // Random worlds around one reachable target.
-  const Robot robot = dcmSCdcr(5.0);
+  const auto robot_ptr = std::make_shared<const Robot>(dcmSCdcr(5.0));
+  const Robot& robot = *robot_ptr;
   Eigen::VectorXd q_ref(4);
   q_ref << 0.9, 1.2, -1.4, 1.0;
-  const IkProblem problem(robot, tipPosition(robot, q_ref));
+  const IkProblem problem(robot_ptr, tipPosition(robot, q_ref));
   SolveOptions o;
   o.iterations = 200;
   const int runs = ctx.smoke ? 5 : 200;
@@ -84,7 +85,7 @@ void runCollision(Context& ctx) {
   double base = 0.0, worst_ratio = 0.0;
   for (int n : {2, 10, 100, 1000}) {
     auto checker = std::make_shared<CollisionChecker>(
-        robot, std::make_shared<CollisionWorld>(randomSpheres(robot, q_ref, n, ctx.seed + static_cast<std::uint64_t>(n))));
+        robot_ptr, std::make_shared<CollisionWorld>(randomSpheres(robot, q_ref, n, ctx.seed + static_cast<std::uint64_t>(n))));
     const Outcome r = solveMany(*solver, problem, checker, o, runs, ctx.seed);
     const double m = median(r.times);
     if (n == 2) base = m;

@@ -9,7 +9,7 @@
 #include <ompl/geometric/planners/rrt/BiTRRT.h>
 #include <ompl/util/Console.h>
 
-#include "arcik/collision/collision_penalty.hpp"
+#include "arcik/cost/collision_penalty.hpp"
 #include "arcik/collision/collision_world.hpp"
 #include "arcik/ik/solvers/pso_lm.hpp"
 #include "arcik/kinematics/forward_kinematics.hpp"

@@ -1,7 +1,7 @@
 #include <catch2/catch.hpp>
 #include <set>
 
-#include "arcik/analysis/experiments.hpp"
+#include "analysis/experiments.hpp"
 #include "arcik/errors.hpp"
 #include "arcik/ik/solver_factory.hpp"
 #include "arcik/model/presets.hpp"

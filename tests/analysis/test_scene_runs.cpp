@@ -9,7 +9,7 @@
 #include <set>
 #include <string>
 
-#include "arcik/analysis/scene_runs.hpp"
+#include "analysis/scene_runs.hpp"
 #include "arcik/io/scene.hpp"
 #include "arcik/kinematics/forward_kinematics.hpp"
 
@@ -99,7 +99,7 @@ TEST_CASE("scene runs: plan from the scene, validation, determinism, summary and
     for (const auto& r : runs) {
       free += r.result.collision_free;
       within += r.within_tolerance;
-      ok += r.result.success;
+      ok += r.result.success();
       CHECK(r.within_tolerance == (r.result.ik.error_mm <= scene.goal.tolerance));
       CHECK(r.obstacle_clearance_mm >= r.result.clearance_mm);  // self pairs can only lower it
     }
@@ -111,8 +111,8 @@ TEST_CASE("scene runs: plan from the scene, validation, determinism, summary and
     const auto& best = runs[static_cast<std::size_t>(s.best)].result;
     for (const auto& r : runs) {
       if (ok > 0) {
-        REQUIRE(best.success);
-        if (r.result.success) CHECK(best.ik.error_mm <= r.result.ik.error_mm);
+        REQUIRE(best.success());
+        if (r.result.success()) CHECK(best.ik.error_mm <= r.result.ik.error_mm);
       }
     }
     CHECK(bestRun({}) == -1);
@@ -170,7 +170,7 @@ TEST_CASE("experiment 3: every penalised solution is collision-free, confirmed b
     const auto runs = runScene(setup, confinedPlan(scene, "pso_lm", true, 20));
     for (const auto& r : runs) {
       INFO("run " << r.run << " seed " << r.seed);
-      CHECK(r.result.success);
+      CHECK(r.result.success());
       CHECK(r.result.ik.error_mm <= scene.goal.tolerance);
       CHECK(denseSphereClearance(scene, r.result.ik.theta) > 0.0);
     }
@@ -181,7 +181,7 @@ TEST_CASE("experiment 3: every penalised solution is collision-free, confirmed b
       INFO("run " << r.run << " seed " << r.seed);
       CHECK(r.result.collision_free);
       CHECK(denseSphereClearance(scene, r.result.ik.theta) > 0.0);
-      if (r.result.success) CHECK(r.result.ik.error_mm <= scene.goal.tolerance);
+      if (r.result.success()) CHECK(r.result.ik.error_mm <= scene.goal.tolerance);
     }
   }
 }

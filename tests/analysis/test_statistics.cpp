@@ -5,7 +5,7 @@
 #include <limits>
 #include <vector>
 
-#include "arcik/analysis/statistics.hpp"
+#include "analysis/statistics.hpp"
 #include "arcik/errors.hpp"
 #include "arcik/ik/rng.hpp"
 

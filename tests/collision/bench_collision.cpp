@@ -4,7 +4,8 @@
 #include <chrono>
 #include <cstdio>
 
-#include "arcik/collision/collision_penalty.hpp"
+#include "arcik/cost/collision_penalty.hpp"
+#include "arcik/ik/problem.hpp"
 #include "arcik/collision/collision_world.hpp"
 #include "arcik/model/presets.hpp"
 #include "collision/collision_test_util.hpp"

@@ -1,7 +1,8 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 
-#include "arcik/collision/collision_penalty.hpp"
+#include "arcik/cost/closeness_term.hpp"
+#include "arcik/cost/collision_penalty.hpp"
 #include "arcik/errors.hpp"
 #include "arcik/ik/collision_aware.hpp"
 #include "arcik/ik/solvers/pso.hpp"
@@ -81,7 +82,7 @@ TEST_CASE("collision-aware solve never calls a colliding configuration a success
   auto world = std::make_shared<CollisionWorld>(
       std::vector<Obstacle>{Obstacle::sphere(backbonePoint(robot, q0, 170.0), 12.0)});
   auto checker = std::make_shared<const CollisionChecker>(robot, world);
-  const IkProblem problem(robot, target);
+  const IkProblem problem(checker->robotPtr(), target);
   const PsoSolver pso;
   SolveOptions opt;
   opt.initial_guess = q0;  // the exact, colliding solution
@@ -90,7 +91,8 @@ TEST_CASE("collision-aware solve never calls a colliding configuration a success
   const CollisionAwareResult plain = solveCollisionAware(pso, problem, checker, opt, false);
   CHECK(plain.ik.converged());
   CHECK(!plain.collision_free);
-  CHECK(!plain.success);
+  CHECK(!plain.success());
+  CHECK(plain.status == CollisionAwareStatus::Collides);
   CHECK(plain.clearance_mm < 0);
   CHECK(plain.closest.obstacle == 0);
   CHECK(plain.ik.message.find("collides") != std::string::npos);
@@ -103,10 +105,13 @@ TEST_CASE("collision-aware solve never calls a colliding configuration a success
     opt.seed = seed;
     const CollisionAwareResult r = solveCollisionAware(pso, problem, checker, opt, true);
     INFO(r.ik.report() << " clearance " << r.clearance_mm);
-    CHECK(r.success == (r.ik.converged() && r.collision_free));
+    CHECK(r.success() == (r.ik.converged() && r.collision_free));
+    CHECK(r.status == (!r.collision_free   ? CollisionAwareStatus::Collides
+                       : r.ik.converged() ? CollisionAwareStatus::Success
+                                          : CollisionAwareStatus::NotConverged));
     if (r.ik.converged()) CHECK(r.collision_free);  // satisfied() is "no penetration"
     CHECK(r.collision_free == (r.clearance_mm > 0));
-    successes += r.success;
+    successes += r.success();
     const CollisionAwareResult again = solveCollisionAware(pso, problem, checker, opt, true);
     CHECK(again.ik.theta == r.ik.theta);  // deterministic
   }
@@ -115,4 +120,43 @@ TEST_CASE("collision-aware solve never calls a colliding configuration a success
   CHECK_THROWS_AS(solveCollisionAware(pso, problem, nullptr, opt), ParameterError);
   auto other = std::make_shared<const CollisionChecker>(Robot(std::vector<Section>(2)), world);
   CHECK_THROWS_AS(solveCollisionAware(pso, problem, other, opt), ParameterError);
+  // Another robot object with the same sections (a copy) is another robot: identity, not counting.
+  auto copy = std::make_shared<const CollisionChecker>(robot, world);
+  CHECK_THROWS_WITH(solveCollisionAware(pso, problem, copy, opt), Catch::Contains("another robot object"));
+  // A checker copied from the problem's checker shares its robot.
+  auto same = std::make_shared<const CollisionChecker>(*checker);
+  CHECK_NOTHROW(solveCollisionAware(pso, problem, same, opt, false));
+}
+
+TEST_CASE("an out-of-range solve is NotConverged, not Collides, when collision-free", "[collision]") {
+  auto checker = std::make_shared<const CollisionChecker>(dcmSCdcr(5.0), std::make_shared<CollisionWorld>());
+  const IkProblem problem(checker->robotPtr(), Eigen::Vector3d(300, 0, 300));  // out of reach
+  SolveOptions opt;
+  opt.iterations = 20;
+  const CollisionAwareResult r = solveCollisionAware(PsoSolver(), problem, checker, opt);
+  CHECK(r.collision_free);
+  CHECK(r.status == CollisionAwareStatus::NotConverged);
+  CHECK(std::string(toString(r.status)) == "not_converged");
+  CHECK_FALSE(r.success());
+}
+
+TEST_CASE("the penalty's typed scratch gives the residuals of the scratch-free call", "[collision]") {
+  const Robot robot = dcmSCdcr(5.0);
+  auto world = std::make_shared<CollisionWorld>(std::vector<Obstacle>{Obstacle::sphere(Eigen::Vector3d(8, 0, 180), 10.0)});
+  auto checker = std::make_shared<const CollisionChecker>(robot, world);
+  const CollisionPenalty penalty(checker);
+  auto scratch = penalty.makeScratch();
+  REQUIRE(scratch != nullptr);
+  Eigen::VectorXd a(penalty.size()), b(penalty.size());
+  for (const double bend : {0.0, 0.3, -0.7}) {
+    Eigen::VectorXd q = Eigen::VectorXd::Zero(4);
+    q[0] = bend;
+    scratch->residuals(q, tipPosition(robot, q), a);
+    penalty.residuals(q, tipPosition(robot, q), b);
+    CHECK(a == b);
+    // The straight robot (x = 0) passes through the sphere at x = 8, r = 10.
+    if (bend == 0.0) CHECK(a.maxCoeff() > 0.0);
+  }
+  // A term without buffers has no scratch: IkProblem calls its residuals() directly.
+  CHECK(ClosenessTerm(Eigen::VectorXd::Zero(4), 1.0).makeScratch() == nullptr);
 }

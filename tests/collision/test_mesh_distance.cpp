@@ -9,7 +9,7 @@
 #include <string>
 
 #include "../../lib/src/collision/segment_distance.hpp"
-#include "arcik/collision/collision_penalty.hpp"
+#include "arcik/cost/collision_penalty.hpp"
 #include "arcik/collision/collision_world.hpp"
 #include "arcik/model/presets.hpp"
 #include "collision/collision_test_util.hpp"
@@ -238,7 +238,7 @@ TEST_CASE("the paper robot over floor plates: no abort, brute-force values", "[c
           checker->capsuleClearances(q, s, cutoff, d);
           for (std::size_t i = 0; i < caps.size(); ++i) CHECK(d[i] == (exact[i] < cutoff ? exact[i] : kInfinity));
         }
-        penalty.residuals(q, V::Zero(), ts.get(), res);
+        ts->residuals(q, V::Zero(), res);
         for (std::size_t i = 0; i < caps.size(); ++i)
           CHECK(res[static_cast<Eigen::Index>(i)] ==
                 Approx(std::sqrt(opt.penalty_weight) * std::max(0.0, opt.safety_margin - exact[i])).margin(1e-9));

@@ -6,10 +6,11 @@
 #include <cstring>
 #include <limits>
 
-#include "arcik/analysis/scene_runs.hpp"
+#include "analysis/scene_runs.hpp"
+#include "arcik/io/scene_setup.hpp"
 #include "arcik/collision/collision_world.hpp"
 #include "arcik/errors.hpp"
-#include "arcik/ik/closeness_term.hpp"
+#include "arcik/cost/closeness_term.hpp"
 #include "arcik/ik/solver_factory.hpp"
 #include "arcik/ik/solvers/ga.hpp"
 #include "arcik/ik/solvers/pso.hpp"
@@ -153,7 +154,7 @@ TEST_CASE("E10 zero obstacles: a valid world, infinite clearance, IK and plannin
   const auto runs = runScene(setup, plan);
   REQUIRE(runs.size() == 2);
   for (const auto& r : runs) {
-    CHECK(r.result.success);
+    CHECK(r.result.success());
     CHECK(r.result.collision_free);
     CHECK(r.obstacle_clearance_mm == kInfinity);
   }

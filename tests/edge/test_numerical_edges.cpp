@@ -192,7 +192,7 @@ TEST_CASE("targets extremely close to an obstacle", "[edge][collision][solver]")
         DYNAMIC_SECTION(name) {
           SolveOptions o;
           o.tolerance_mm = 0.05;
-          const CollisionAwareResult res = solveCollisionAware(*makeSolver(name), IkProblem(robot, target), checker, o);
+          const CollisionAwareResult res = solveCollisionAware(*makeSolver(name), IkProblem(checker->robotPtr(), target), checker, o);
           INFO(res.ik.report());
           REQUIRE(res.ik.theta.allFinite());
           CHECK(robot.withinBounds(res.ik.theta));
@@ -200,8 +200,8 @@ TEST_CASE("targets extremely close to an obstacle", "[edge][collision][solver]")
           auto scratch = checker->makeScratch();
           CHECK(res.clearance_mm == checker->clearance(res.ik.theta, scratch));
           CHECK(res.collision_free == (res.clearance_mm > 0.0));
-          CHECK(res.success == (res.ik.converged() && res.collision_free));
-          if (gap < 0) CHECK_FALSE(res.success);
+          CHECK(res.success() == (res.ik.converged() && res.collision_free));
+          if (gap < 0) CHECK_FALSE(res.success());
         }
       }
     }

@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "arcik/errors.hpp"
-#include "arcik/ik/closeness_term.hpp"
+#include "arcik/cost/closeness_term.hpp"
 #include "arcik/ik/problem.hpp"
 #include "arcik/ik/search.hpp"
 #include "arcik/ik/solvers/abc.hpp"
@@ -32,7 +32,7 @@ class RecordingTerm final : public ResidualTerm {
   explicit RecordingTerm(std::vector<Eigen::VectorXd>* seen) : seen_(seen) {}
   std::string name() const override { return "recording"; }
   int size() const override { return 0; }
-  void residuals(const Eigen::VectorXd& q, const Eigen::Vector3d&, TermScratch*, Eigen::Ref<Eigen::VectorXd>) const override {
+  void residuals(const Eigen::VectorXd& q, const Eigen::Vector3d&, Eigen::Ref<Eigen::VectorXd>) const override {
     seen_->push_back(q);
   }
 

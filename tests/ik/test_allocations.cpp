@@ -48,7 +48,7 @@ class Soft final : public ResidualTerm {
  public:
   std::string name() const override { return "soft"; }
   int size() const override { return 2; }
-  void residuals(const Eigen::VectorXd& q, const Eigen::Vector3d& tip, TermScratch*, Eigen::Ref<Eigen::VectorXd> out) const override {
+  void residuals(const Eigen::VectorXd& q, const Eigen::Vector3d& tip, Eigen::Ref<Eigen::VectorXd> out) const override {
     out[0] = 1e-3 * q[0];
     out[1] = 1e-4 * tip.x();
   }

@@ -24,7 +24,7 @@ class Pull final : public ResidualTerm {
  public:
   std::string name() const override { return "pull"; }
   int size() const override { return 1; }
-  void residuals(const Eigen::VectorXd& q, const Eigen::Vector3d& tip, TermScratch*, Eigen::Ref<Eigen::VectorXd> out) const override {
+  void residuals(const Eigen::VectorXd& q, const Eigen::Vector3d& tip, Eigen::Ref<Eigen::VectorXd> out) const override {
     out[0] = 3.0 * (q[0] - 0.2) + 1e-3 * tip.z();
   }
 };
@@ -34,7 +34,7 @@ class Thrower final : public ResidualTerm {
  public:
   std::string name() const override { return "thrower"; }
   int size() const override { return 0; }
-  void residuals(const Eigen::VectorXd& q, const Eigen::Vector3d&, TermScratch*, Eigen::Ref<Eigen::VectorXd>) const override {
+  void residuals(const Eigen::VectorXd& q, const Eigen::Vector3d&, Eigen::Ref<Eigen::VectorXd>) const override {
     if (q[0] > 1.5) throw std::runtime_error("thrower: theta_1 > 1.5");
   }
 };
@@ -110,7 +110,7 @@ class CountingPull final : public ResidualTerm {
  public:
   std::string name() const override { return "counting pull"; }
   int size() const override { return 1; }
-  void residuals(const Eigen::VectorXd& q, const Eigen::Vector3d& tip, TermScratch*, Eigen::Ref<Eigen::VectorXd> out) const override {
+  void residuals(const Eigen::VectorXd& q, const Eigen::Vector3d& tip, Eigen::Ref<Eigen::VectorXd> out) const override {
     ++calls;
     out[0] = 3.0 * (q[0] - 0.2) + 1e-3 * tip.z();
   }

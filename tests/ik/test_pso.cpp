@@ -6,7 +6,7 @@
 #include <algorithm>
 #include <memory>
 
-#include "arcik/ik/closeness_term.hpp"
+#include "arcik/cost/closeness_term.hpp"
 #include "arcik/ik/search.hpp"
 #include "arcik/ik/solvers/pso.hpp"
 #include "arcik/model/presets.hpp"

@@ -25,7 +25,7 @@ class Recorder : public ResidualTerm {
   explicit Recorder(std::vector<Eigen::VectorXd>* seen) : seen_(seen) {}
   std::string name() const override { return "recorder"; }
   int size() const override { return 1; }
-  void residuals(const Eigen::VectorXd& q, const Eigen::Vector3d&, TermScratch*, Eigen::Ref<Eigen::VectorXd> out) const override {
+  void residuals(const Eigen::VectorXd& q, const Eigen::Vector3d&, Eigen::Ref<Eigen::VectorXd> out) const override {
     seen_->push_back(q);
     out[0] = 0.0;
   }

@@ -10,7 +10,7 @@
 #include <memory>
 #include <thread>
 
-#include "arcik/collision/collision_penalty.hpp"
+#include "arcik/cost/collision_penalty.hpp"
 #include "arcik/ik/solver_factory.hpp"
 #include "arcik/model/presets.hpp"
 #include "arcik/planning/motion_planner.hpp"
@@ -50,14 +50,14 @@ IkProblem longProblem(const LongRobot& spec) {
     s.theta_max = 0.5;
     s.phi_free = true;
   }
-  Robot robot(secs, "long");
-  const double l = robot.totalLength();
+  const auto robot = std::make_shared<const Robot>(secs, "long");
+  const double l = robot->totalLength();
   const auto world = std::make_shared<CollisionWorld>(std::vector<Obstacle>{
       Obstacle::sphere(Eigen::Vector3d(20, 0, 0.5 * l), 10), Obstacle::sphere(Eigen::Vector3d(-20, 0, 0.3 * l), 10)});
   CollisionOptions co;
   co.capsules_per_section = spec.capsules_per_section;
   co.self_collision = spec.self_collision;
-  IkProblem p(robot, Eigen::Vector3d(2 * l, 0, 0));
+  IkProblem p(robot, Eigen::Vector3d(2 * l, 0, 0));  // the checker's robot: planToTarget checks identity
   p.addTerm(std::make_shared<CollisionPenalty>(std::make_shared<CollisionChecker>(robot, world, co)));
   return p;
 }
@@ -72,7 +72,7 @@ class CountingTerm final : public ResidualTerm {
   explicit CountingTerm(std::atomic<long long>* calls) : calls_(calls) {}
   std::string name() const override { return "counting"; }
   int size() const override { return 1; }
-  void residuals(const Eigen::VectorXd& q, const Eigen::Vector3d&, TermScratch*, Eigen::Ref<Eigen::VectorXd> out) const override {
+  void residuals(const Eigen::VectorXd& q, const Eigen::Vector3d&, Eigen::Ref<Eigen::VectorXd> out) const override {
     ++*calls_;
     out[0] = 0.1 * q[0];
   }
@@ -214,7 +214,7 @@ TEST_CASE("E22 time limits at the extremes mean what they say", "[stop][solver][
     const auto checker = std::make_shared<CollisionChecker>(
         dcmSCdcr(5.0), std::make_shared<CollisionWorld>(std::vector<Obstacle>{Obstacle::sphere({30, 0, 180}, 20)}));
     const auto ik = std::shared_ptr<const Solver>(makeSolver("pso_lm"));
-    IkProblem target(checker->robot(), Eigen::Vector3d(40, 100, 180));
+    IkProblem target(checker->robotPtr(), Eigen::Vector3d(40, 100, 180));
     target.addTerm(std::make_shared<CollisionPenalty>(checker));
     for (const double huge : {1e18, 1e308, DBL_MAX}) {
       PlannerOptions po;
@@ -227,7 +227,7 @@ TEST_CASE("E22 time limits at the extremes mean what they say", "[stop][solver][
       // An unreachable goal: the diagnosis solve after the failed sampling takes a finite limit.
       po.goal.max_attempts = 2;
       const MotionPlanner few(checker, po);
-      IkProblem inside(checker->robot(), Eigen::Vector3d(30, 0, 180));
+      IkProblem inside(checker->robotPtr(), Eigen::Vector3d(30, 0, 180));
       inside.addTerm(std::make_shared<CollisionPenalty>(checker));
       CHECK(few.planToTarget(checker->robot().straightConfiguration(), inside, ik).status == PlanStatus::InvalidGoal);
     }
@@ -250,7 +250,7 @@ TEST_CASE("E20 a stop request ends motion checks and planning of a long robot pr
   PlannerOptions po;
   po.stop = &stop;
   po.time_limit_s = 60.0;
-  const MotionPlanner mp(std::make_shared<CollisionChecker>(term.checker()), po);
+  const MotionPlanner mp(term.checkerPtr(), po);
   // A straight motion of thousands of states (the motion step of a 300 mm, 200-variable tube).
   const Eigen::VectorXd a = Eigen::VectorXd::Zero(problem.robot().numVariables());
   Eigen::VectorXd b = a;
@@ -275,7 +275,9 @@ TEST_CASE("E20 a stop request ends motion checks and planning of a long robot pr
     const auto returned = Clock::now();
     setter.join();
     INFO(r.message);
-    CHECK(r.interrupted);
+    // Interrupted, or an exact path found before the stop (its message says it was interrupted).
+    CHECK((r.status == PlanStatus::Interrupted ||
+           (r.status == PlanStatus::Exact && r.message.find("interrupted") != std::string::npos)));
     best_ms = std::min(best_ms, std::chrono::duration<double, std::milli>(returned - set_at).count());
   }
   CHECK(best_ms <= kSlack * 50.0);

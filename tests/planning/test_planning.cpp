@@ -6,7 +6,7 @@
 #include <ompl/util/Console.h>
 #include <thread>
 
-#include "arcik/collision/collision_penalty.hpp"
+#include "arcik/cost/collision_penalty.hpp"
 #include "arcik/errors.hpp"
 #include "arcik/ik/rng.hpp"
 #include "arcik/ik/solver_factory.hpp"
@@ -15,6 +15,7 @@
 #include "arcik/model/presets.hpp"
 #include "arcik/planning/ik_goal.hpp"
 #include "arcik/planning/motion_planner.hpp"
+#include "arcik/planning/trajectory.hpp"
 #include "arcik/planning/planner_factory.hpp"
 #include "arcik/planning/state_space.hpp"
 #include "arcik/planning/validity_checker.hpp"
@@ -130,7 +131,7 @@ TEST_CASE("the motion step bounds how far the tube moves", "[planning]") {
 TEST_CASE("IK goal samples are collision-free, within tolerance and distinct", "[planning]") {
   const auto checker = confinedChecker();
   MotionPlanner mp(checker);
-  IkProblem problem(checker->robot(), Eigen::Vector3d(40, 100, 180));
+  IkProblem problem(checker->robotPtr(), Eigen::Vector3d(40, 100, 180));
   problem.addTerm(std::make_shared<CollisionPenalty>(checker));
   IkGoalOptions o;
   o.max_samples = 6;
@@ -167,7 +168,7 @@ TEST_CASE("IK goal samples are collision-free, within tolerance and distinct", "
 TEST_CASE("the lazy goal samples in the background and joins on destruction", "[planning][threads]") {
   const auto checker = confinedChecker();
   MotionPlanner mp(checker);
-  IkProblem problem(checker->robot(), Eigen::Vector3d(40, 100, 180));
+  IkProblem problem(checker->robotPtr(), Eigen::Vector3d(40, 100, 180));
   problem.addTerm(std::make_shared<CollisionPenalty>(checker));
   IkGoalOptions o;
   o.max_samples = 3;
@@ -197,7 +198,7 @@ TEST_CASE("planning to the confined goal gives a collision-free path", "[plannin
       // its first solution, so the limit costs nothing when the machine is fast.
       po.time_limit_s = 60.0;
       MotionPlanner mp(checker, po);
-      IkProblem problem(robot, Eigen::Vector3d(40, 100, 180));
+      IkProblem problem(checker->robotPtr(), Eigen::Vector3d(40, 100, 180));
       problem.addTerm(std::make_shared<CollisionPenalty>(checker));
       const Eigen::VectorXd start = robot.straightConfiguration();
       const PlanResult r = mp.planToTarget(start, problem, std::make_shared<PsoLmSolver>());
@@ -219,7 +220,7 @@ TEST_CASE("bad starts, goals and planner names are reported before planning", "[
   const auto checker = confinedChecker();
   const Robot& robot = checker->robot();
   MotionPlanner mp(checker);
-  IkProblem problem(robot, Eigen::Vector3d(40, 100, 180));
+  IkProblem problem(checker->robotPtr(), Eigen::Vector3d(40, 100, 180));
   problem.addTerm(std::make_shared<CollisionPenalty>(checker));
   auto ik = std::make_shared<PsoLmSolver>();
 
@@ -244,7 +245,7 @@ TEST_CASE("bad starts, goals and planner names are reported before planning", "[
   po.time_limit_s = 2.0;
   po.goal.max_attempts = 20;
   MotionPlanner limited(checker, po);
-  IkProblem inside(robot, Eigen::Vector3d(30, 0, 180));
+  IkProblem inside(checker->robotPtr(), Eigen::Vector3d(30, 0, 180));
   inside.addTerm(std::make_shared<CollisionPenalty>(checker));
   r = limited.planToTarget(robot.straightConfiguration(), inside, ik);
   CHECK(r.status == PlanStatus::InvalidGoal);
@@ -267,7 +268,7 @@ TEST_CASE("bad starts, goals and planner names are reported before planning", "[
 TEST_CASE("a stop request interrupts planning, goal sampling and chains", "[planning][threads]") {
   const auto checker = confinedChecker();
   const Robot& robot = checker->robot();
-  IkProblem problem(robot, Eigen::Vector3d(40, 100, 180));
+  IkProblem problem(checker->robotPtr(), Eigen::Vector3d(40, 100, 180));
   problem.addTerm(std::make_shared<CollisionPenalty>(checker));
   auto ik = std::make_shared<PsoLmSolver>();
   std::atomic<bool> stop{true};
@@ -282,11 +283,10 @@ TEST_CASE("a stop request interrupts planning, goal sampling and chains", "[plan
   // Already set: nothing is planned, no goal is sampled.
   PlanResult r = mp.planToTarget(start, problem, ik);
   CHECK(r.status == PlanStatus::Interrupted);
-  CHECK(r.interrupted);
   CHECK(r.planning_time_s < 1.0);
-  const Trajectory tr = mp.planThrough(start, {Eigen::Vector3d(40, 100, 180)}, ik);
-  CHECK_FALSE(tr.success);
-  CHECK(tr.interrupted);
+  const Trajectory tr = planThrough(mp, start, {Eigen::Vector3d(40, 100, 180)}, ik);
+  CHECK_FALSE(tr.success());
+  CHECK(tr.status == PlanStatus::Interrupted);
   CHECK_THAT(tr.message, Catch::Contains("interrupted"));
 
   // Set during RRT*'s improvement phase: the best path so far is returned, collision-free.
@@ -303,7 +303,9 @@ TEST_CASE("a stop request interrupts planning, goal sampling and chains", "[plan
     r = mp.planToTarget(start, problem, ik);
     setter.join();
     INFO("stop after " << delay_ms << " ms: " << r.message);
-    CHECK(r.interrupted);
+    // Interrupted, or the exact path found before the stop (its message says it was interrupted).
+    CHECK((r.status == PlanStatus::Interrupted ||
+           (r.status == PlanStatus::Exact && r.message.find("interrupted") != std::string::npos)));
     CHECK(r.planning_time_s < delay_ms / 1000.0 + 10.0);
     exact = r.status == PlanStatus::Exact;
     if (exact) {
@@ -345,11 +347,12 @@ TEST_CASE("chained line trajectory: closest-to-previous IK jumps less", "[planni
   auto ik = std::make_shared<PsoLmSolver>();
   ChainOptions close, independent;
   independent.closest_to_previous = false;
-  const Trajectory a = mp.planThrough(robot.straightConfiguration(), line, ik, close);
-  const Trajectory b = mp.planThrough(robot.straightConfiguration(), line, ik, independent);
+  const Trajectory a = planThrough(mp, robot.straightConfiguration(), line, ik, close);
+  const Trajectory b = planThrough(mp, robot.straightConfiguration(), line, ik, independent);
   INFO(a.message << " / " << b.message);
-  REQUIRE(a.success);
-  REQUIRE(b.success);
+  REQUIRE(a.success());
+  REQUIRE(b.success());
+  CHECK(a.status == PlanStatus::Exact);
   REQUIRE(a.joint_jumps_rad.size() == line.size());
   double max_a = 0, max_b = 0, sum_a = 0, sum_b = 0;
   for (std::size_t i = 0; i < line.size(); ++i) {

@@ -9,7 +9,7 @@
 #include <ompl/util/Console.h>
 #include <thread>
 
-#include "arcik/collision/collision_penalty.hpp"
+#include "arcik/cost/collision_penalty.hpp"
 #include "arcik/ik/solvers/pso_lm.hpp"
 #include "arcik/model/presets.hpp"
 #include "arcik/planning/motion_planner.hpp"
@@ -29,7 +29,7 @@ std::shared_ptr<const CollisionChecker> twoSpheres() {
 TEST_CASE("one motion planner serves two planning threads", "[planning][threads]") {
   const auto checker = twoSpheres();
   const MotionPlanner mp(checker);
-  IkProblem problem(checker->robot(), Eigen::Vector3d(40, 100, 180));
+  IkProblem problem(checker->robotPtr(), Eigen::Vector3d(40, 100, 180));
   problem.addTerm(std::make_shared<CollisionPenalty>(checker));
   const auto ik = std::make_shared<PsoLmSolver>();
   PlanResult results[2];
@@ -51,7 +51,7 @@ TEST_CASE("OMPL's parallel RRT with arcik's checker and lazy IK goal", "[plannin
   po.lazy_goal = true;
   const MotionPlanner mp(checker, po);
   const auto& si = mp.spaceInformation();
-  IkProblem problem(checker->robot(), Eigen::Vector3d(40, 100, 180));
+  IkProblem problem(checker->robotPtr(), Eigen::Vector3d(40, 100, 180));
   problem.addTerm(std::make_shared<CollisionPenalty>(checker));
   auto goal = std::make_shared<LazyIkGoal>(si, std::make_shared<PsoLmSolver>(), problem);
   auto pdef = std::make_shared<ompl::base::ProblemDefinition>(si);

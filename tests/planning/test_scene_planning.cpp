@@ -7,8 +7,8 @@
 #include <catch2/catch.hpp>
 #include <ompl/util/Console.h>
 
-#include "arcik/analysis/scene_runs.hpp"
-#include "arcik/collision/collision_penalty.hpp"
+#include "arcik/io/scene_setup.hpp"
+#include "arcik/cost/collision_penalty.hpp"
 #include "arcik/ik/solver_factory.hpp"
 #include "arcik/io/scene.hpp"
 #include "arcik/kinematics/forward_kinematics.hpp"

@@ -54,7 +54,7 @@ TEST_CASE("collision-aware IK: one solver, robot and world shared by threads", "
   for (const std::string name : {"pso_lm", "pso", "lm"}) {
     DYNAMIC_SECTION(name) {
       const auto solver = makeSolver(name);
-      const IkProblem base(robot, targets[0]);
+      const IkProblem base(checker->robotPtr(), targets[0]);
       constexpr int n = 8;
       auto solveOne = [&](int i) {
         SolveOptions o;
@@ -75,7 +75,7 @@ TEST_CASE("collision-aware IK: one solver, robot and world shared by threads", "
         CHECK(p.ik.error_mm == s.ik.error_mm);
         CHECK(p.ik.status == s.ik.status);
         CHECK(p.clearance_mm == s.clearance_mm);
-        CHECK(p.success == s.success);
+        CHECK(p.status == s.status);
       }
     }
   }

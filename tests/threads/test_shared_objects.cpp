@@ -18,8 +18,9 @@
 #include <thread>
 #include <vector>
 
-#include "arcik/analysis/scene_runs.hpp"
-#include "arcik/collision/collision_penalty.hpp"
+#include "analysis/scene_runs.hpp"
+#include "arcik/io/scene_setup.hpp"
+#include "arcik/cost/collision_penalty.hpp"
 #include "arcik/ik/rng.hpp"
 #include "arcik/ik/solvers/pso_lm.hpp"
 #include "arcik/io/atomic_file.hpp"
@@ -154,7 +155,7 @@ TEST_CASE("scenes load concurrently and one SceneSetup serves several solving th
     CHECK(p.result.ik.theta == s.result.ik.theta);
     CHECK(p.result.clearance_mm == s.result.clearance_mm);
     CHECK(p.obstacle_clearance_mm == s.obstacle_clearance_mm);
-    CHECK(p.result.success == s.result.success);
+    CHECK(p.result.status == s.result.status);
   }
 }
 
@@ -203,7 +204,7 @@ TEST_CASE("the planning validity checker and motion validator are shared by thre
 TEST_CASE("an IK goal region sampled by two threads keeps the sequential samples", "[threads][planning]") {
   const auto checker = twoSpheres();
   const MotionPlanner mp(checker);
-  IkProblem problem(checker->robot(), Eigen::Vector3d(40, 100, 180));
+  IkProblem problem(checker->robotPtr(), Eigen::Vector3d(40, 100, 180));
   problem.addTerm(std::make_shared<CollisionPenalty>(checker));
   IkGoalOptions o;
   o.max_samples = 4;
@@ -233,7 +234,7 @@ TEST_CASE("an IK goal region sampled by two threads keeps the sequential samples
 TEST_CASE("the lazy goal's attempt count may be read while it samples", "[threads][planning]") {
   const auto checker = twoSpheres();
   const MotionPlanner mp(checker);
-  IkProblem problem(checker->robot(), Eigen::Vector3d(40, 100, 180));
+  IkProblem problem(checker->robotPtr(), Eigen::Vector3d(40, 100, 180));
   problem.addTerm(std::make_shared<CollisionPenalty>(checker));
   IkGoalOptions o;
   o.max_samples = 2;

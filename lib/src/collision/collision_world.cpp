@@ -360,23 +360,28 @@ PairDistance CollisionWorld::nearest(const Capsule& c, double cutoff, int* obsta
 // ---------------------------------------------------------------------------------------------
 
 CollisionChecker::CollisionChecker(Robot robot, std::shared_ptr<const CollisionWorld> world, CollisionOptions options)
+    : CollisionChecker(std::make_shared<const Robot>(std::move(robot)), std::move(world), options) {}
+
+CollisionChecker::CollisionChecker(std::shared_ptr<const Robot> robot, std::shared_ptr<const CollisionWorld> world,
+                                   CollisionOptions options)
     : robot_(std::move(robot)), world_(std::move(world)), options_(options) {
+  if (!robot_) throw ParameterError("robot", "must not be null");
   if (!world_) throw ParameterError("world", "must not be null (use an empty CollisionWorld for none)");
   options_.validate();
   const int n = options_.capsules_per_section;
-  const std::int64_t total = static_cast<std::int64_t>(robot_.numSections()) * n;
+  const std::int64_t total = static_cast<std::int64_t>(robot_->numSections()) * n;
   require(total <= kMaxCapsules, "CollisionOptions::capsules_per_section",
-          "gives " + std::to_string(total) + " capsules for " + std::to_string(robot_.numSections()) +
+          "gives " + std::to_string(total) + " capsules for " + std::to_string(robot_->numSections()) +
               " sections; at most kMaxCapsules = " + std::to_string(kMaxCapsules) +
               " (sections x capsules_per_section) are supported");
-  num_capsules_ = arcik::numCapsules(robot_, n);
+  num_capsules_ = arcik::numCapsules(*robot_, n);
   if (!options_.self_collision) return;
   // Arc-length interval of every capsule and its section's tube radius, folded into the rule's
   // two numbers per capsule.
   pair_key_.reserve(static_cast<std::size_t>(num_capsules_));
   pair_threshold_.reserve(static_cast<std::size_t>(num_capsules_));
   double s = 0.0;
-  for (const Section& sec : robot_.sections())
+  for (const Section& sec : robot_->sections())
     for (int j = 0; j < n; ++j) {
       const double s0 = s + sec.length * j / n, s1 = s + sec.length * (j + 1) / n;
       pair_key_.push_back(s0 - 2.0 * sec.radius);
@@ -464,8 +469,8 @@ CollisionChecker::Scratch CollisionChecker::makeScratch() const {
 
 void CollisionChecker::updateChain(const Eigen::VectorXd& q, Scratch& scratch) const {
   // A NaN pose would be "collision-free" (every comparison with NaN is false): refuse it.
-  if (!q.allFinite()) robot_.checkConfiguration(q, "configuration");
-  capsuleChain(robot_, q, options_.capsules_per_section, scratch.capsules);
+  if (!q.allFinite()) robot_->checkConfiguration(q, "configuration");
+  capsuleChain(*robot_, q, options_.capsules_per_section, scratch.capsules);
   scratch.spheres.resize(scratch.capsules.size());
   for (std::size_t i = 0; i < scratch.capsules.size(); ++i) {
     const Capsule& c = scratch.capsules[i];

@@ -2,21 +2,35 @@
 
 #include <cstdio>
 
-#include "arcik/collision/collision_penalty.hpp"
+#include "arcik/cost/collision_penalty.hpp"
 #include "arcik/errors.hpp"
 
 namespace arcik {
+
+const char* toString(CollisionAwareStatus status) {
+  switch (status) {
+    case CollisionAwareStatus::Success: return "success";
+    case CollisionAwareStatus::NotConverged: return "not_converged";
+    case CollisionAwareStatus::Collides: return "collides";
+  }
+  return "unknown";
+}
+
+void requireSameRobot(const IkProblem& problem, const CollisionChecker& checker, const char* field) {
+  if (problem.robotPtr() == checker.robotPtr()) return;
+  const Robot& a = problem.robot();
+  const Robot& b = checker.robot();
+  throw ParameterError(field, "belongs to another robot object ('" + b.name() + "', " +
+                                  std::to_string(b.numSections()) + " sections) than the problem ('" + a.name() +
+                                  "', " + std::to_string(a.numSections()) +
+                                  " sections): build both from one shared robot (IkProblem(checker->robotPtr(), ...))");
+}
 
 CollisionAwareResult solveCollisionAware(const Solver& solver, const IkProblem& problem,
                                          std::shared_ptr<const CollisionChecker> checker,
                                          const SolveOptions& options, bool penalize) {
   if (!checker) throw ParameterError("checker", "must not be null");
-  const Robot& a = problem.robot();
-  const Robot& b = checker->robot();
-  if (a.numSections() != b.numSections() || a.numVariables() != b.numVariables())
-    throw ParameterError("checker", "belongs to robot '" + b.name() + "' (" + std::to_string(b.numSections()) +
-                                        " sections), not to the problem's '" + a.name() + "' (" +
-                                        std::to_string(a.numSections()) + " sections)");
+  requireSameRobot(problem, *checker);
   CollisionAwareResult r;
   if (penalize) {
     IkProblem p = problem;
@@ -29,7 +43,9 @@ CollisionAwareResult solveCollisionAware(const Solver& solver, const IkProblem& 
   r.closest = checker->closestPair(r.ik.theta, scratch);
   r.clearance_mm = r.closest.distance;
   r.collision_free = r.clearance_mm > 0.0;
-  r.success = r.ik.converged() && r.collision_free;
+  r.status = !r.collision_free    ? CollisionAwareStatus::Collides
+             : r.ik.converged() ? CollisionAwareStatus::Success
+                                : CollisionAwareStatus::NotConverged;
   if (!r.collision_free) {
     char buf[200];
     if (r.closest.self())

@@ -7,21 +7,25 @@ namespace arcik {
 
 namespace {
 
-// Within this the squared residuals cannot overflow; a target 1000 km away is a unit mistake,
-// not a goal.
-constexpr double kMaxTargetMm = 1e9;
-
-void checkTarget(const Eigen::Vector3d& target) {
-  if (!target.allFinite()) throw ParameterError("target", "must be three finite numbers (mm)");
-  if (target.cwiseAbs().maxCoeff() > kMaxTargetMm)
-    throw ParameterError("target", "coordinates must be within +-1e9 mm (arcik works in millimetres)");
+// A term's residuals through its scratch when it has one (terms with buffers), directly otherwise.
+void evaluateTerm(const ResidualTerm& term, TermScratch* scratch, const Eigen::VectorXd& q, const Eigen::Vector3d& tip,
+                  Eigen::Ref<Eigen::VectorXd> out) {
+  if (scratch)
+    scratch->residuals(q, tip, out);
+  else
+    term.residuals(q, tip, out);
 }
 
 }  // namespace
 
-IkProblem::IkProblem(Robot robot, const Eigen::Vector3d& target) : robot_(std::move(robot)), target_(target) {
+IkProblem::IkProblem(std::shared_ptr<const Robot> robot, const Eigen::Vector3d& target)
+    : robot_(std::move(robot)), target_(target) {
+  if (!robot_) throw ParameterError("robot", "must not be null");
   checkTarget(target_);
 }
+
+IkProblem::IkProblem(Robot robot, const Eigen::Vector3d& target)
+    : IkProblem(std::make_shared<const Robot>(std::move(robot)), target) {}
 
 IkProblem IkProblem::withTarget(const Eigen::Vector3d& target) const {
   IkProblem p(*this);
@@ -46,13 +50,13 @@ IkProblem::Workspace IkProblem::makeWorkspace() const {
   Workspace ws;
   for (const auto& t : terms_) ws.scratch.push_back(t->makeScratch());
   ws.residuals.setZero(num_residuals_);
-  ws.column.setZero(robot_.numVariables());
+  ws.column.setZero(robot_->numVariables());
   return ws;
 }
 
 double IkProblem::objective(const Eigen::VectorXd& q, Workspace& ws, double* position_error_sq) const {
-  const Eigen::Vector3d tip = tipPosition(robot_, q);
-  const double e2 = (target_ - tip).squaredNorm();
+  const Eigen::Vector3d tip = tipPosition(*robot_, q);
+  const double e2 = positionErrorSq(target_, tip);
   if (position_error_sq) *position_error_sq = e2;
   // The same sum as Search::accept's (position part + termsObjective), so evaluating a point
   // directly or ahead gives the same bits for any number of terms.
@@ -77,13 +81,13 @@ void IkProblem::positionObjectives(const Eigen::Ref<const Eigen::MatrixXd>& q, W
   const bool lanes8 = detail::fkWidestLanes() == 8;
   const Eigen::Index rest = n % (lanes8 ? 8 : 16);
   const Eigen::Index tail = rest <= (lanes8 ? 1 : 3) ? rest : 0;
-  if (n > tail) tipPositions(robot_, q.leftCols(n - tail), tips.leftCols(n - tail));
+  if (n > tail) tipPositions(*robot_, q.leftCols(n - tail), tips.leftCols(n - tail));
   for (Eigen::Index i = n - tail; i < n; ++i) {
     ws.column = q.col(i);
-    tips.col(i) = tipPosition(robot_, ws.column);
+    tips.col(i) = tipPosition(*robot_, ws.column);
   }
   for (Eigen::Index i = 0; i < n; ++i) {
-    const double e2 = (target_ - tips.col(i)).squaredNorm();
+    const double e2 = positionErrorSq(target_, tips.col(i));
     position_error_sq[i] = e2;
     f[i] = 0.5 * e2;
   }
@@ -95,7 +99,7 @@ double IkProblem::termsObjective(const Eigen::VectorXd& q, const Eigen::Vector3d
   for (std::size_t t = 0; t < terms_.size(); ++t) {
     const int m = terms_[t]->size();
     auto r = ws.residuals.segment(offset, m);
-    terms_[t]->residuals(q, tip, ws.scratch[t].get(), r);
+    evaluateTerm(*terms_[t], ws.scratch[t].get(), q, tip, r);
     f += 0.5 * r.squaredNorm();
     offset += m;
   }
@@ -119,19 +123,19 @@ void IkProblem::objectives(const Eigen::Ref<const Eigen::MatrixXd>& q, Workspace
 }
 
 Eigen::Vector3d IkProblem::residuals(const Eigen::VectorXd& q, Workspace& ws) const {
-  const Eigen::Vector3d tip = tipPosition(robot_, q);
-  ws.residuals.head<3>() = target_ - tip;
+  const Eigen::Vector3d tip = tipPosition(*robot_, q);
+  ws.residuals.head<3>() = positionResidual(target_, tip);
   int offset = 3;
   for (std::size_t i = 0; i < terms_.size(); ++i) {
     const int m = terms_[i]->size();
-    terms_[i]->residuals(q, tip, ws.scratch[i].get(), ws.residuals.segment(offset, m));
+    evaluateTerm(*terms_[i], ws.scratch[i].get(), q, tip, ws.residuals.segment(offset, m));
     offset += m;
   }
   return tip;
 }
 
 Evaluation IkProblem::evaluate(const Eigen::VectorXd& q, Workspace& ws) const {
-  robot_.checkConfiguration(q);
+  robot_->checkConfiguration(q);
   Evaluation e;
   e.tip = residuals(q, ws);
   e.error_mm = ws.residuals.head<3>().norm();

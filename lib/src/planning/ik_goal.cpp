@@ -21,15 +21,6 @@ std::uint64_t attemptSeed(std::uint64_t seed, int k) {
 
 }  // namespace
 
-void IkGoalOptions::validate() const {
-  require(std::isfinite(tolerance_mm) && tolerance_mm > 0.0 && tolerance_mm <= kMaxMillimetres,
-          "IkGoalOptions::tolerance_mm", "must be in (0, 1e9] mm");
-  require(max_samples >= 1, "IkGoalOptions::max_samples", "must be >= 1");
-  require(max_attempts >= 1, "IkGoalOptions::max_attempts", "must be >= 1");
-  require(std::isfinite(min_separation) && min_separation >= 0.0 && min_separation <= kMaxMillimetres,
-          "IkGoalOptions::min_separation", "must be in [0, 1e9]");
-}
-
 IkGoalSampler::IkGoalSampler(ompl::base::SpaceInformationPtr si, std::shared_ptr<const Solver> solver,
                              IkProblem problem, IkGoalOptions options)
     : si_(std::move(si)), solver_(std::move(solver)), problem_(std::move(problem)), options_(std::move(options)) {

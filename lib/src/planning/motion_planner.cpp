@@ -1,11 +1,9 @@
 #include "arcik/planning/motion_planner.hpp"
 
-#include <cctype>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <limits>
-#include <optional>
 #include <ompl/base/PlannerTerminationCondition.h>
 #include <ompl/base/objectives/PathLengthOptimizationObjective.h>
 #include <ompl/base/ProblemDefinition.h>
@@ -14,13 +12,11 @@
 #include <ompl/geometric/PathGeometric.h>
 #include <ompl/geometric/PathSimplifier.h>
 
-#include "arcik/collision/collision_penalty.hpp"
 #include "arcik/errors.hpp"
-#include "arcik/limits.hpp"
-#include "arcik/ik/closeness_term.hpp"
 #include "arcik/ik/collision_aware.hpp"
 #include "arcik/kinematics/forward_kinematics.hpp"
 #include "arcik/planning/planner_factory.hpp"
+#include "arcik/planning/space_information.hpp"
 #include "arcik/planning/state_space.hpp"
 #include "arcik/planning/validity_checker.hpp"
 
@@ -33,21 +29,61 @@ namespace {
 using Clock = std::chrono::steady_clock;
 double secondsSince(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
-std::uint64_t mixSeed(std::uint64_t seed, std::uint64_t a, std::uint64_t b) {
-  std::uint64_t z = seed ^ (0x9e3779b97f4a7c15ULL * (a + 1)) ^ (0xc2b2ae3d27d4eb4fULL * (b + 1));
-  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
-  z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
-  return z ^ (z >> 31);
-}
-
 std::string fmt(const char* f, double a, double b = 0, double c = 0) {
   char buf[256];
   std::snprintf(buf, sizeof buf, f, a, b, c);
   return buf;
 }
 
-// Why a start configuration cannot be planned from, or "" when it can.
-std::string startProblem(const MotionPlanner& mp, const Eigen::VectorXd& q) {
+}  // namespace
+
+MotionPlanner::MotionPlanner(std::shared_ptr<const CollisionChecker> checker, PlannerOptions options,
+                             ob::PlannerAllocator allocator)
+    : checker_(std::move(checker)), options_(std::move(options)), allocator_(std::move(allocator)) {
+  if (!checker_) throw ParameterError("checker", "must not be null");
+  if (allocator_)
+    options_.validateExceptPlanner();
+  else
+    options_.validate();
+  // Goal sampling solves IK: a stop request ends those solves too.
+  if (!options_.goal.solve.stop) options_.goal.solve.stop = options_.stop;
+  si_ = makeSpaceInformation(checker_, options_.motion_tolerance_mm, options_.stop);
+  step_ = motionStep(checker_->robot(), options_.motion_tolerance_mm);
+  // Unknown parameter names and rejected values are found now, not in the first query.
+  makeQueryPlanner();
+}
+
+ob::PlannerPtr MotionPlanner::makeQueryPlanner() const {
+  ob::PlannerPtr planner = allocator_ ? allocator_(si_) : makePlanner(options_.planner, si_);
+  if (!planner) throw ParameterError("planner", "the planner allocator returned null");
+  if (planner->getSpaceInformation() != si_)
+    throw ParameterError("planner", "the planner allocator must build on the space information it is given");
+  for (const auto& [name, value] : options_.planner_params) {
+    if (!planner->params().hasParam(name)) {
+      std::vector<std::string> names;
+      planner->params().getParamNames(names);
+      std::string all;
+      for (const auto& n : names) all += (all.empty() ? "" : ", ") + n;
+      throw ParameterError("PlannerOptions::planner_params", "planner '" + planner->getName() + "' has no parameter '" +
+                                                                 name + "'; its parameters: " + (all.empty() ? "none" : all));
+    }
+    // OMPL reports a value it cannot convert by an exception, one its setter refuses by false.
+    bool accepted = false;
+    std::string why;
+    try {
+      accepted = planner->params().setParam(name, value);
+    } catch (const std::exception& e) {
+      why = std::string(" (") + e.what() + ")";
+    }
+    if (!accepted)
+      throw ParameterError("PlannerOptions::planner_params",
+                           "planner '" + planner->getName() + "' rejected " + name + " = '" + value + "'" + why);
+  }
+  return planner;
+}
+
+std::string MotionPlanner::startProblem(const Eigen::VectorXd& q) const {
+  const MotionPlanner& mp = *this;
   const Robot& robot = mp.checker().robot();
   if (q.size() != robot.numVariables() || !q.allFinite())
     return "start must have " + std::to_string(robot.numVariables()) + " finite entries";
@@ -66,65 +102,6 @@ std::string startProblem(const MotionPlanner& mp, const Eigen::VectorXd& q) {
                                                mp.options().motion_tolerance_mm);
   }
   return "";
-}
-
-}  // namespace
-
-void PlannerOptions::validate() const {
-  require(std::isfinite(time_limit_s) && time_limit_s > 0.0, "PlannerOptions::time_limit_s", "must be > 0");
-  // Bounded below so that the step counts (distance / spacing) stay within int (arcik/limits.hpp).
-  require(std::isfinite(waypoint_spacing_rad) && waypoint_spacing_rad >= kMinWaypointSpacingRad &&
-              waypoint_spacing_rad <= kMaxWaypointSpacingRad,
-          "PlannerOptions::waypoint_spacing_rad", "must be in [1e-6, 1e3] rad");
-  require(std::isfinite(motion_tolerance_mm) && motion_tolerance_mm >= kMinMotionToleranceMm &&
-              motion_tolerance_mm <= kMaxMillimetres,
-          "PlannerOptions::motion_tolerance_mm", "must be in [1e-6, 1e9] mm");
-  goal.validate();
-  bool known = false;
-  std::string key;
-  for (unsigned char c : planner)
-    if (c != '_' && c != '-') key += static_cast<char>(std::tolower(c));
-  std::string all;
-  for (const auto& n : plannerNames()) {
-    known = known || n == key;
-    all += (all.empty() ? "" : ", ") + n;
-  }
-  require(known, "PlannerOptions::planner", "unknown planner '" + planner + "'; known planners: " + all);
-}
-
-void ChainOptions::validate() const {
-  require(std::isfinite(closeness_weight) && closeness_weight > 0.0 && closeness_weight <= kMaxWeight,
-          "ChainOptions::closeness_weight", "must be in (0, 1e12]");
-  require(candidates >= 1, "ChainOptions::candidates", "must be >= 1");
-}
-
-const char* toString(PlanStatus status) {
-  switch (status) {
-    case PlanStatus::Exact: return "exact";
-    case PlanStatus::Approximate: return "approximate";
-    case PlanStatus::Timeout: return "timeout";
-    case PlanStatus::InvalidStart: return "invalid_start";
-    case PlanStatus::InvalidGoal: return "invalid_goal";
-    case PlanStatus::Failure: return "failure";
-    case PlanStatus::Interrupted: return "interrupted";
-  }
-  return "unknown";
-}
-
-MotionPlanner::MotionPlanner(std::shared_ptr<const CollisionChecker> checker, PlannerOptions options)
-    : checker_(std::move(checker)), options_(std::move(options)) {
-  if (!checker_) throw ParameterError("checker", "must not be null");
-  options_.validate();
-  // Goal sampling solves IK: a stop request ends those solves too.
-  if (!options_.goal.solve.stop) options_.goal.solve.stop = options_.stop;
-  si_ = std::make_shared<ob::SpaceInformation>(makeStateSpace(checker_->robot()));
-  si_->setStateValidityChecker(
-      std::make_shared<CollisionValidityChecker>(si_, checker_, options_.motion_tolerance_mm));
-  step_ = motionStep(checker_->robot(), options_.motion_tolerance_mm);
-  si_->setMotionValidator(std::make_shared<TubeMotionValidator>(si_, step_, options_.stop));
-  // OMPL's own interpolation checks (e.g. in the path simplifier) use this fraction.
-  si_->setStateValidityCheckingResolution(std::min(0.5, step_ / si_->getMaximumExtent()));
-  si_->setup();
 }
 
 double MotionPlanner::timeLimitS() const { return std::min(options_.time_limit_s, PlannerOptions::kMaxTimeLimitS); }
@@ -179,7 +156,7 @@ PlanResult MotionPlanner::plan(const Eigen::VectorXd& start, const ob::GoalPtr& 
   const auto t0 = Clock::now();
   PlanResult r;
   r.planner = options_.planner;
-  if (const std::string why = startProblem(*this, start); !why.empty()) {
+  if (const std::string why = startProblem(start); !why.empty()) {
     r.status = PlanStatus::InvalidStart;
     r.message = why;
     return r;
@@ -198,7 +175,7 @@ PlanResult MotionPlanner::plan(const Eigen::VectorXd& start, const ob::GoalPtr& 
     objective->setCostThreshold(ob::Cost(std::numeric_limits<double>::infinity()));
     pdef->setOptimizationObjective(objective);
   }
-  ob::PlannerPtr planner = makePlanner(options_.planner, si_);
+  ob::PlannerPtr planner = makeQueryPlanner();
   planner->setProblemDefinition(pdef);
   planner->setup();
   const double limit_s = timeLimitS();
@@ -212,7 +189,7 @@ PlanResult MotionPlanner::plan(const Eigen::VectorXd& start, const ob::GoalPtr& 
     ptc = ob::plannerOrTerminationCondition(ptc, ob::exactSolnPlannerTerminationCondition(pdef));
   const ob::PlannerStatus status = stopRequested() ? ob::PlannerStatus(ob::PlannerStatus::TIMEOUT) : planner->solve(ptc);
   const auto st = ob::PlannerStatus::StatusType(status);
-  r.interrupted = stopRequested();
+  const bool interrupted = stopRequested();
   if (st == ob::PlannerStatus::EXACT_SOLUTION || st == ob::PlannerStatus::APPROXIMATE_SOLUTION) {
     auto& path = *pdef->getSolutionPath()->as<og::PathGeometric>();
     if (options_.simplify && !stopRequested()) {
@@ -241,15 +218,15 @@ PlanResult MotionPlanner::plan(const Eigen::VectorXd& start, const ob::GoalPtr& 
     const bool exact = st == ob::PlannerStatus::EXACT_SOLUTION &&
                        (!target || r.goal_error_mm <= options_.goal.tolerance_mm * (1 + 1e-9));
     r.status = exact ? PlanStatus::Exact : PlanStatus::Approximate;
-    r.message = exact ? (r.interrupted ? "path found (interrupted: the best path so far)" : "path found")
+    r.message = exact ? (interrupted ? "path found (interrupted: the best path so far)" : "path found")
                       : "approximate path: the goal was not reached";
     if (!exact && target) r.message += fmt(" (tip %.4g mm from the target)", r.goal_error_mm);
-    if (!exact && r.interrupted) {
+    if (!exact && interrupted) {
       r.status = PlanStatus::Interrupted;
       r.message = "interrupted; the best path so far does not reach the goal" +
                   (target ? fmt(" (tip %.4g mm from the target)", r.goal_error_mm) : std::string());
     }
-  } else if (r.interrupted) {
+  } else if (interrupted) {
     r.status = PlanStatus::Interrupted;
     r.message = "interrupted before a path was found";
   } else if (st == ob::PlannerStatus::TIMEOUT) {
@@ -291,6 +268,8 @@ PlanResult MotionPlanner::planToConfiguration(const Eigen::VectorXd& start, cons
 
 PlanResult MotionPlanner::planToTarget(const Eigen::VectorXd& start, const IkProblem& problem,
                                        std::shared_ptr<const Solver> ik) const {
+  if (!ik) throw ParameterError("ik", "must not be null");
+  requireSameRobot(problem, *checker_, "problem");
   ob::GoalPtr goal;
   if (options_.lazy_goal)
     goal = std::make_shared<LazyIkGoal>(si_, ik, problem, options_.goal);
@@ -298,7 +277,7 @@ PlanResult MotionPlanner::planToTarget(const Eigen::VectorXd& start, const IkPro
     goal = std::make_shared<IkGoalRegion>(si_, ik, problem, options_.goal);
   PlanResult r = plan(start, goal, &problem.target());
   if (auto* lazy = dynamic_cast<LazyIkGoal*>(goal.get())) lazy->stopSampling();
-  if (!r.interrupted &&
+  if (r.status != PlanStatus::Interrupted && !stopRequested() &&
       (r.status == PlanStatus::InvalidGoal || (r.status == PlanStatus::Timeout && !goal->as<ob::GoalSampleableRegion>()->canSample()))) {
     // Say why: one more collision-aware solve gives the best residual and clearance.
     SolveOptions o = options_.goal.solve;
@@ -313,95 +292,6 @@ PlanResult MotionPlanner::planToTarget(const Eigen::VectorXd& start, const IkPro
                 fmt(" (best: residual %.4g mm, clearance %.4g mm)", best.ik.error_mm, best.clearance_mm);
   }
   return r;
-}
-
-Trajectory MotionPlanner::planThrough(const Eigen::VectorXd& start, const std::vector<Eigen::Vector3d>& targets,
-                                      std::shared_ptr<const Solver> ik, const ChainOptions& chain) const {
-  chain.validate();
-  if (!ik) throw ParameterError("ik", "must not be null");
-  const Robot& robot = checker_->robot();
-  Trajectory tr;
-  tr.targets = targets;
-  if (const std::string why = startProblem(*this, start); !why.empty()) {
-    tr.message = why;
-    return tr;
-  }
-  auto penalty = std::make_shared<CollisionPenalty>(checker_);
-  Eigen::VectorXd prev = start;
-  tr.waypoints.push_back(start);
-  tr.tip_path.push_back(tipPosition(robot, start));
-  for (std::size_t k = 0; k < targets.size(); ++k) {
-    if (stopRequested()) {
-      tr.interrupted = true;
-      tr.message = "interrupted before target " + std::to_string(k);
-      return tr;
-    }
-    // IK: candidates, keep the valid one closest to the previous configuration.
-    const auto t_ik = Clock::now();
-    std::optional<Eigen::VectorXd> chosen;
-    double best_residual = kInfinity;
-    for (int c = 0; c < chain.candidates; ++c) {
-      IkProblem problem(robot, targets[k]);
-      if (chain.penalize_collisions) problem.addTerm(penalty);
-      SolveOptions o = chain.solve;
-      if (!o.stop) o.stop = options_.stop;
-      o.seed = mixSeed(chain.solve.seed, k, static_cast<std::uint64_t>(c));
-      o.tolerance_mm = options_.goal.tolerance_mm;
-      if (chain.closest_to_previous) {
-        problem.addTerm(std::make_shared<ClosenessTerm>(prev, chain.closeness_weight));
-        o.initial_guess = prev;
-      }
-      const SolveResult res = ik->solve(problem, o);
-      best_residual = std::min(best_residual, res.error_mm);
-      if (!res.converged() || !isValid(res.theta)) continue;
-      if (!chosen || (res.theta - prev).norm() < (*chosen - prev).norm()) chosen = res.theta;
-      if (!chain.closest_to_previous) break;  // independent IK: the first valid solution
-    }
-    tr.ik_time_ms += 1e3 * secondsSince(t_ik);
-    if (!chosen && stopRequested()) {
-      tr.interrupted = true;
-      tr.message = "interrupted while solving IK for target " + std::to_string(k);
-      return tr;
-    }
-    if (!chosen) {
-      tr.message = "target " + std::to_string(k) +
-                   fmt(": no collision-free IK solution within %.4g mm (best residual %.4g mm)",
-                       options_.goal.tolerance_mm, best_residual);
-      return tr;
-    }
-    // Motion: straight when valid, planned around obstacles otherwise.
-    PlanResult seg;
-    if (checkMotion(prev, *chosen)) {
-      seg.planner = "straight";
-      seg.status = PlanStatus::Exact;
-      seg.message = "straight joint-space motion";
-      const int n = std::max(1, static_cast<int>(std::ceil((*chosen - prev).norm() / options_.waypoint_spacing_rad)));
-      std::vector<Eigen::VectorXd> wp;
-      for (int j = 0; j <= n; ++j) wp.push_back(prev + (*chosen - prev) * (double(j) / n));
-      seg = finishPath(seg, std::move(wp), &targets[k]);
-    } else {
-      seg = planToConfiguration(prev, *chosen);
-    }
-    tr.planning_time_s += seg.planning_time_s;
-    tr.segments.push_back(seg);
-    if (!seg.solved()) {
-      tr.interrupted = seg.interrupted;
-      tr.message = "segment to target " + std::to_string(k) + ": " + toString(seg.status) + ": " + seg.message;
-      return tr;
-    }
-    tr.min_clearance_mm = std::min(tr.min_clearance_mm, seg.min_clearance_mm);
-    for (std::size_t j = 1; j < seg.waypoints.size(); ++j) {
-      tr.waypoints.push_back(seg.waypoints[j]);
-      tr.tip_path.push_back(seg.tip_path[j]);
-    }
-    tr.joint_jumps_rad.push_back((*chosen - prev).norm());
-    tr.targets_theta.push_back(*chosen);
-    tr.target_errors_mm.push_back((tipPosition(robot, *chosen) - targets[k]).norm());
-    prev = *chosen;
-  }
-  tr.success = true;
-  tr.message = "every target reached";
-  return tr;
 }
 
 }  // namespace arcik

@@ -110,12 +110,17 @@ struct ClosestPair {
 // (each passing its own Scratch).
 class CollisionChecker {
  public:
-  // Validates the options; the robot and the world must outlive nothing (copied / shared).
+  // Validates the options; robot and world are shared (the Robot-value form makes a robot of
+  // its own). A checker belongs to the robot object it holds: solveCollisionAware and
+  // MotionPlanner compare robotPtr() with the problem's by identity.
   // ParameterError("CollisionOptions::capsules_per_section") when sections x capsules_per_section
-  // exceeds kMaxCapsules.
+  // exceeds kMaxCapsules; ParameterError("robot") for a null robot.
+  CollisionChecker(std::shared_ptr<const Robot> robot, std::shared_ptr<const CollisionWorld> world,
+                   CollisionOptions options = {});
   CollisionChecker(Robot robot, std::shared_ptr<const CollisionWorld> world, CollisionOptions options = {});
 
-  const Robot& robot() const { return robot_; }
+  const Robot& robot() const { return *robot_; }
+  const std::shared_ptr<const Robot>& robotPtr() const { return robot_; }
   const CollisionWorld& world() const { return *world_; }
   const std::shared_ptr<const CollisionWorld>& worldPtr() const { return world_; }
   const CollisionOptions& options() const { return options_; }
@@ -152,7 +157,7 @@ class CollisionChecker {
   static PairDistance capsuleDistance(const Capsule& a, const Capsule& b);
 
  private:
-  Robot robot_;
+  std::shared_ptr<const Robot> robot_;
   std::shared_ptr<const CollisionWorld> world_;
   CollisionOptions options_;
   int num_capsules_ = 0;

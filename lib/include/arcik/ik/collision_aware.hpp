@@ -2,6 +2,8 @@
 // A collision-aware IK solve: optionally adds the collision penalty to the problem, solves,
 // and re-checks the result against the world. A colliding configuration is never a success,
 // whatever the IK status says.
+//
+// Needs the collision layer (FCL): part of arcik's collision component, not of the IK core.
 
 #include <memory>
 
@@ -10,22 +12,35 @@
 
 namespace arcik {
 
+// The outcome of a collision-aware solve. Collides wins over NotConverged: a result that
+// misses the tolerance and collides is reported as colliding.
+enum class CollisionAwareStatus {
+  Success,       // converged within the tolerance and collision-free
+  NotConverged,  // collision-free, but the solver did not reach the tolerance (see ik.status)
+  Collides,      // the configuration touches an obstacle or itself (clearance <= 0)
+};
+const char* toString(CollisionAwareStatus status);
+
 // Thread safety: a value type; distinct objects may be used concurrently, one object not.
 struct CollisionAwareResult {
+  CollisionAwareStatus status = CollisionAwareStatus::NotConverged;
   SolveResult ik;               // the solver's result (its message extended when it collides)
   bool collision_free = false;  // no obstacle or self contact at ik.theta (clearance > 0)
   double clearance_mm = kInfinity;  // minimum signed clearance at ik.theta (negative: penetration)
   ClosestPair closest;          // where that clearance is
-  bool success = false;         // ik.converged() && collision_free
+  bool success() const { return status == CollisionAwareStatus::Success; }
 };
 
 // `penalize`: add a CollisionPenalty built on `checker` to (a copy of) the problem, so the
 // search avoids obstacles; otherwise solve the plain problem and only check the result.
-// Throws ParameterError when the checker is null or belongs to a robot with a different
-// number of sections or variables.
+// Throws ParameterError when the checker is null or belongs to another robot object than the
+// problem (problem.robotPtr() != checker->robotPtr(): build both from one shared robot).
 // Thread safety: reentrant; solver, problem and checker are only read (each call has its own scratch).
 CollisionAwareResult solveCollisionAware(const Solver& solver, const IkProblem& problem,
                                          std::shared_ptr<const CollisionChecker> checker,
                                          const SolveOptions& options, bool penalize = true);
+
+// Throws ParameterError(field, ...) unless the problem and the checker share one robot object.
+void requireSameRobot(const IkProblem& problem, const CollisionChecker& checker, const char* field = "checker");
 
 }  // namespace arcik

@@ -1,6 +1,6 @@
 #pragma once
 // The IK problem: reach a tip position (paper Eq. 16) within the robot's bounds (Eq. 18),
-// optionally with extra least-squares terms (collision penalty, closeness to a seed, ...).
+// optionally with extra least-squares terms (cost/: collision penalty, closeness to a seed, ...).
 //
 // Everything is a residual: f(q) = 1/2 ||x_d - x(q)||^2 + sum_t 1/2 ||r_t(q)||^2, so metaheuristics
 // minimise f and local methods (Levenberg-Marquardt) work on the stacked residual vector.
@@ -10,38 +10,12 @@
 #include <string>
 #include <vector>
 
+#include "arcik/cost/position_term.hpp"
+#include "arcik/cost/residual_term.hpp"
 #include "arcik/kinematics/forward_kinematics.hpp"
 #include "arcik/model/robot.hpp"
 
 namespace arcik {
-
-// Per-thread scratch of one term (collision buffers, ...). Owned by IkProblem::Workspace.
-// Thread safety: not thread-safe; one object per thread (scratch state).
-class TermScratch {
- public:
-  virtual ~TermScratch() = default;
-};
-
-// An extra term of the objective. Every mutable buffer lives in the TermScratch that
-// makeScratch() creates for each thread.
-// Thread safety: immutable after construction; const members may be called from any number of threads.
-class ResidualTerm {
- public:
-  virtual ~ResidualTerm() = default;
-  virtual std::string name() const = 0;
-  // Number of residuals this term writes.
-  virtual int size() const = 0;
-  virtual std::unique_ptr<TermScratch> makeScratch() const { return nullptr; }
-  // Writes the term's residuals at q (tip = FK tip position of q, already computed).
-  virtual void residuals(const Eigen::VectorXd& q, const Eigen::Vector3d& tip, TermScratch* scratch,
-                         Eigen::Ref<Eigen::VectorXd> out) const = 0;
-  // Whether residuals this term wrote satisfy it as a constraint (a penalty at zero). Soft
-  // objectives (closeness to a seed) are always satisfied.
-  virtual bool satisfied(const Eigen::Ref<const Eigen::VectorXd>& residuals) const {
-    (void)residuals;
-    return true;
-  }
-};
 
 // Everything about one candidate, for results and reports.
 // Thread safety: a value type; distinct objects may be used concurrently, one object not.
@@ -57,14 +31,19 @@ struct Evaluation {
 // (setTarget and addTerm need the object to themselves).
 class IkProblem {
  public:
-  // Throws ModelError / ParameterError for a non-finite target or one beyond +-1e9 mm.
+  // Throws ModelError / ParameterError for a non-finite target or one beyond +-1e9 mm (or a
+  // null robot). The robot is shared: problems, checkers and planners built from the same
+  // shared_ptr belong to the same robot (solveCollisionAware and MotionPlanner check it by
+  // identity); the Robot-value constructor makes a robot of its own.
+  IkProblem(std::shared_ptr<const Robot> robot, const Eigen::Vector3d& target);
   IkProblem(Robot robot, const Eigen::Vector3d& target);
 
-  const Robot& robot() const { return robot_; }
+  const Robot& robot() const { return *robot_; }
+  const std::shared_ptr<const Robot>& robotPtr() const { return robot_; }
   const Eigen::Vector3d& target() const { return target_; }
-  // The same problem (robot and terms) for another target.
+  // The same problem (the same shared robot, the same terms) for another target.
   IkProblem withTarget(const Eigen::Vector3d& target) const;
-  // Retargets this problem in place (no copy of the robot). Throws ParameterError as the constructor.
+  // Retargets this problem in place. Throws ParameterError as the constructor.
   void setTarget(const Eigen::Vector3d& target);
 
   void addTerm(std::shared_ptr<const ResidualTerm> term);
@@ -105,7 +84,7 @@ class IkProblem {
   Evaluation evaluate(const Eigen::VectorXd& q, Workspace& ws) const;
 
  private:
-  Robot robot_;
+  std::shared_ptr<const Robot> robot_;
   Eigen::Vector3d target_;
   std::vector<std::shared_ptr<const ResidualTerm>> terms_;
   int num_residuals_ = 3;

@@ -14,7 +14,7 @@
 #include <vector>
 
 #include "arcik/collision/collision_options.hpp"
-#include "arcik/planning/motion_planner.hpp"
+#include "arcik/planning/planner_options.hpp"
 #include "arcik/collision/obstacle.hpp"
 #include "arcik/errors.hpp"
 #include "arcik/ik/solver.hpp"

@@ -22,22 +22,9 @@
 
 #include "arcik/ik/problem.hpp"
 #include "arcik/ik/solver.hpp"
+#include "arcik/planning/planner_options.hpp"
 
 namespace arcik {
-
-// Thread safety: a value type; distinct objects may be used concurrently, one object not.
-struct IkGoalOptions {
-  double tolerance_mm = 0.01;    // goal region: tip error at most this
-  // MoveIt's ConstrainedGoalSampler stops at 10 samples / 1000 attempts. arcik's default solver
-  // succeeds on almost every reachable attempt, so 100 attempts already mean "obstructed".
-  int max_samples = 10;          // distinct goal configurations kept
-  int max_attempts = 100;        // IK solves before sampling gives up
-  double min_separation = 0.05;  // rad, Euclidean in configuration space: closer = duplicate
-  std::uint64_t seed = 1;        // attempt k solves with a seed derived from (seed, k)
-  SolveOptions solve;            // budget of each IK solve (seed and tolerance are set per attempt)
-
-  void validate() const;
-};
 
 // The sampling core shared by both goal types: attempt k is deterministic given the options.
 // Thread safety: immutable after construction; const members may be called from any number of threads.

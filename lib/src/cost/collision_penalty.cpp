@@ -1,4 +1,4 @@
-#include "arcik/collision/collision_penalty.hpp"
+#include "arcik/cost/collision_penalty.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -6,15 +6,6 @@
 #include "arcik/errors.hpp"
 
 namespace arcik {
-
-namespace {
-
-struct PenaltyScratch : TermScratch {
-  CollisionChecker::Scratch checker;
-  std::vector<double> clearance;
-};
-
-}  // namespace
 
 CollisionPenalty::CollisionPenalty(std::shared_ptr<const CollisionChecker> checker) : checker_(std::move(checker)) {
   if (!checker_) throw ParameterError("checker", "must not be null");
@@ -24,20 +15,25 @@ CollisionPenalty::CollisionPenalty(std::shared_ptr<const CollisionChecker> check
   margin_ = o.safety_margin;
 }
 
-std::unique_ptr<TermScratch> CollisionPenalty::makeScratch() const {
-  auto s = std::make_unique<PenaltyScratch>();
-  s->checker = checker_->makeScratch();
-  s->clearance.reserve(static_cast<std::size_t>(checker_->numCapsules()));
-  return s;
+CollisionPenalty::Scratch::Scratch(const CollisionPenalty& penalty)
+    : checker_(penalty.checker_),
+      sqrt_weight_(penalty.sqrt_weight_),
+      margin_(penalty.margin_),
+      query_(checker_->makeScratch()) {
+  clearance_.reserve(static_cast<std::size_t>(checker_->numCapsules()));
 }
 
-void CollisionPenalty::residuals(const Eigen::VectorXd& q, const Eigen::Vector3d& /*tip*/, TermScratch* scratch,
-                                 Eigen::Ref<Eigen::VectorXd> out) const {
-  auto* s = static_cast<PenaltyScratch*>(scratch);
+void CollisionPenalty::Scratch::residuals(const Eigen::VectorXd& q, const Eigen::Vector3d& /*tip*/,
+                                          Eigen::Ref<Eigen::VectorXd> out) {
   // Clearances at or above the margin give 0 whatever their value: let the query stop there.
-  checker_->capsuleClearances(q, s->checker, margin_, s->clearance);
+  checker_->capsuleClearances(q, query_, margin_, clearance_);
   for (int i = 0; i < out.size(); ++i)
-    out[i] = sqrt_weight_ * std::max(0.0, margin_ - s->clearance[static_cast<std::size_t>(i)]);
+    out[i] = sqrt_weight_ * std::max(0.0, margin_ - clearance_[static_cast<std::size_t>(i)]);
+}
+
+void CollisionPenalty::residuals(const Eigen::VectorXd& q, const Eigen::Vector3d& tip,
+                                 Eigen::Ref<Eigen::VectorXd> out) const {
+  Scratch(*this).residuals(q, tip, out);
 }
 
 bool CollisionPenalty::satisfied(const Eigen::Ref<const Eigen::VectorXd>& residuals) const {

@@ -1,4 +1,4 @@
-#include "arcik/analysis/scene_runs.hpp"
+#include "analysis/scene_runs.hpp"
 
 #include <cmath>
 
@@ -19,15 +19,6 @@ std::uint64_t splitmix(std::uint64_t x) {
 Summary summaryOf(const std::vector<double>& values) { return values.empty() ? Summary{} : summarize(values); }
 
 }  // namespace
-
-SceneSetup makeSceneSetup(const Scene& scene) {
-  auto world = std::make_shared<const CollisionWorld>(scene.obstacles);
-  auto checker = std::make_shared<const CollisionChecker>(scene.robot, world, scene.collision);
-  CollisionOptions obstacles_only = scene.collision;
-  obstacles_only.self_collision = false;
-  auto obstacle_checker = std::make_shared<const CollisionChecker>(scene.robot, world, obstacles_only);
-  return SceneSetup{world, checker, obstacle_checker, IkProblem(scene.robot, scene.goal.position)};
-}
 
 void SceneRunPlan::validate() const {
   require(runs >= 1, "SceneRunPlan::runs", "must be >= 1 (got " + std::to_string(runs) + ")");
@@ -76,7 +67,7 @@ int bestRun(const std::vector<SceneRun>& runs) {
   auto better = [](const SceneRun& a, const SceneRun& b) {
     const auto& x = a.result;
     const auto& y = b.result;
-    if (x.success != y.success) return x.success;
+    if (x.success() != y.success()) return x.success();
     if (x.collision_free != y.collision_free) return x.collision_free;
     if (!x.collision_free && x.clearance_mm != y.clearance_mm) return x.clearance_mm > y.clearance_mm;
     return x.ik.error_mm < y.ik.error_mm;
@@ -92,7 +83,7 @@ SceneRunSummary summarizeSceneRuns(const std::vector<SceneRun>& runs) {
   s.runs = runs.size();
   std::vector<double> error, time, evals, clearance, obstacle_clearance;
   for (const SceneRun& r : runs) {
-    s.successes += r.result.success ? 1 : 0;
+    s.successes += r.result.success() ? 1 : 0;
     s.collision_free += r.result.collision_free ? 1 : 0;
     s.within_tolerance += r.within_tolerance ? 1 : 0;
     error.push_back(r.result.ik.error_mm);

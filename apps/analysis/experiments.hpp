@@ -15,7 +15,7 @@
 #include <string>
 #include <vector>
 
-#include "arcik/analysis/statistics.hpp"
+#include "analysis/statistics.hpp"
 #include "arcik/ik/solver.hpp"
 #include "arcik/model/robot.hpp"
 

@@ -1,4 +1,4 @@
-#include "arcik/analysis/experiments.hpp"
+#include "analysis/experiments.hpp"
 
 #include <algorithm>
 #include <cctype>

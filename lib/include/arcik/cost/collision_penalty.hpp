@@ -1,6 +1,6 @@
 #pragma once
-// The collision penalty as a least-squares term of an IkProblem (problem.hpp): one residual
-// per capsule,
+// The collision penalty as a least-squares term (cost/residual_term.hpp): one residual per
+// capsule,
 //   r_i = sqrt(w) max(0, m - d_i),
 // with d_i the capsule's signed clearance (obstacles and self pairs), m = safety_margin and
 // w = penalty_weight from the checker's CollisionOptions. The penalty 1/2 sum r_i^2 =
@@ -10,11 +10,14 @@
 // satisfied(): no capsule penetrates, i.e. every d_i > 0 (r_i < sqrt(w) m). Being inside the
 // margin is penalised but allowed: a goal near an obstacle can still be reached. With m = 0 the
 // residuals cannot tell touching from free, and satisfied() means every r_i == 0 (d_i >= 0).
+//
+// The one term of cost/ that needs the collision layer (FCL): part of arcik's collision component.
 
 #include <memory>
+#include <vector>
 
 #include "arcik/collision/collision_world.hpp"
-#include "arcik/ik/problem.hpp"
+#include "arcik/cost/residual_term.hpp"
 
 namespace arcik {
 
@@ -24,14 +27,29 @@ class CollisionPenalty : public ResidualTerm {
   // Throws ParameterError when the checker is null or its penalty_weight is not > 0.
   explicit CollisionPenalty(std::shared_ptr<const CollisionChecker> checker);
 
+  // The per-thread buffers of the penalty: the checker's query scratch and the clearances.
+  // It shares the checker, so it may outlive the penalty.
+  // Thread safety: not thread-safe; one object per thread (scratch state).
+  class Scratch final : public TermScratch {
+   public:
+    explicit Scratch(const CollisionPenalty& penalty);
+    void residuals(const Eigen::VectorXd& q, const Eigen::Vector3d& tip, Eigen::Ref<Eigen::VectorXd> out) override;
+
+   private:
+    std::shared_ptr<const CollisionChecker> checker_;
+    double sqrt_weight_, margin_;
+    CollisionChecker::Scratch query_;
+    std::vector<double> clearance_;
+  };
+
   std::string name() const override { return "collision"; }
   int size() const override { return checker_->numCapsules(); }
-  std::unique_ptr<TermScratch> makeScratch() const override;
-  void residuals(const Eigen::VectorXd& q, const Eigen::Vector3d& tip, TermScratch* scratch,
-                 Eigen::Ref<Eigen::VectorXd> out) const override;
+  std::unique_ptr<TermScratch> makeScratch() const override { return std::make_unique<Scratch>(*this); }
+  void residuals(const Eigen::VectorXd& q, const Eigen::Vector3d& tip, Eigen::Ref<Eigen::VectorXd> out) const override;
   bool satisfied(const Eigen::Ref<const Eigen::VectorXd>& residuals) const override;
 
   const CollisionChecker& checker() const { return *checker_; }
+  const std::shared_ptr<const CollisionChecker>& checkerPtr() const { return checker_; }
 
  private:
   std::shared_ptr<const CollisionChecker> checker_;

@@ -1,4 +1,4 @@
-#include "arcik/analysis/statistics.hpp"
+#include "analysis/statistics.hpp"
 
 #include <algorithm>
 #include <cmath>

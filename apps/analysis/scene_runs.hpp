@@ -1,7 +1,8 @@
 #pragma once
 // Collision-aware IK on a loaded scene, run one or several times with derived seeds: the loop
 // behind apps/plan_scene and the confined-environment experiment (paper section 4.3). No files
-// and no printing here.
+// and no printing here. Part of the programs (apps/analysis), not of the installed library; the
+// setup it runs on (SceneSetup) is the library's: arcik/io/scene_setup.hpp.
 //
 // Seeds: run 0 uses the base seed itself and run i > 0 a splitmix64 hash of (base, i), so a
 // single run (`plan_scene --seed S`) is reproducible from its recorded seed alone:
@@ -13,29 +14,14 @@
 #include <string>
 #include <vector>
 
-#include "arcik/analysis/statistics.hpp"
+#include "analysis/statistics.hpp"
 #include "arcik/collision/collision_world.hpp"
 #include "arcik/ik/collision_aware.hpp"
 #include "arcik/ik/problem.hpp"
 #include "arcik/io/scene.hpp"
+#include "arcik/io/scene_setup.hpp"
 
 namespace arcik {
-
-// What a scene's solves share, built once: the world of its obstacles, the robot checker with
-// the scene's collision options, the same checker without self-collision (to report the
-// clearance to obstacles alone: on a bent robot the nearest self pair is often a few capsules
-// apart along the tube and would hide it), and the IK problem of its goal (without the penalty
-// term: solveCollisionAware adds it).
-// Thread safety: immutable after construction (immutable members); runScene may share one setup between threads.
-struct SceneSetup {
-  std::shared_ptr<const CollisionWorld> world;
-  std::shared_ptr<const CollisionChecker> checker;
-  std::shared_ptr<const CollisionChecker> obstacle_checker;
-  IkProblem problem;
-};
-// Throws ParameterError (from CollisionWorld / CollisionChecker) for invalid obstacles or
-// options; a scene from loadScene has been validated already.
-SceneSetup makeSceneSetup(const Scene& scene);
 
 // Thread safety: a value type; distinct objects may be used concurrently, one object not.
 struct SceneRunPlan {

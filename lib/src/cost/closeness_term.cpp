@@ -1,4 +1,4 @@
-#include "arcik/ik/closeness_term.hpp"
+#include "arcik/cost/closeness_term.hpp"
 
 #include <cmath>
 
@@ -14,8 +14,7 @@ ClosenessTerm::ClosenessTerm(Eigen::VectorXd seed, double weight)
   require(seed_.size() > 0 && seed_.allFinite(), "ClosenessTerm::seed", "must be a non-empty finite configuration");
 }
 
-void ClosenessTerm::residuals(const Eigen::VectorXd& q, const Eigen::Vector3d&, TermScratch*,
-                              Eigen::Ref<Eigen::VectorXd> out) const {
+void ClosenessTerm::residuals(const Eigen::VectorXd& q, const Eigen::Vector3d&, Eigen::Ref<Eigen::VectorXd> out) const {
   if (q.size() != seed_.size())
     throw ParameterError("ClosenessTerm::seed", "has " + std::to_string(seed_.size()) +
                                                     " entries; the configuration has " + std::to_string(q.size()));

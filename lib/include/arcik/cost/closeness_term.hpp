@@ -6,7 +6,7 @@
 // A soft objective: always satisfied.
 // Thread safety: immutable after construction; const members may be called from any number of threads.
 
-#include "arcik/ik/problem.hpp"
+#include "arcik/cost/residual_term.hpp"
 
 namespace arcik {
 
@@ -18,8 +18,7 @@ class ClosenessTerm : public ResidualTerm {
 
   std::string name() const override { return "closeness"; }
   int size() const override { return static_cast<int>(seed_.size()); }
-  void residuals(const Eigen::VectorXd& q, const Eigen::Vector3d& tip, TermScratch* scratch,
-                 Eigen::Ref<Eigen::VectorXd> out) const override;
+  void residuals(const Eigen::VectorXd& q, const Eigen::Vector3d& tip, Eigen::Ref<Eigen::VectorXd> out) const override;
 
   const Eigen::VectorXd& seed() const { return seed_; }
   double weight() const { return weight_; }

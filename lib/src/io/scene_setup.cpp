@@ -1,0 +1,23 @@
+#include "arcik/io/scene_setup.hpp"
+
+#include "arcik/cost/collision_penalty.hpp"
+
+namespace arcik {
+
+SceneSetup makeSceneSetup(const Scene& scene) {
+  auto robot = std::make_shared<const Robot>(scene.robot);
+  auto world = std::make_shared<const CollisionWorld>(scene.obstacles);
+  auto checker = std::make_shared<const CollisionChecker>(robot, world, scene.collision);
+  CollisionOptions obstacles_only = scene.collision;
+  obstacles_only.self_collision = false;
+  auto obstacle_checker = std::make_shared<const CollisionChecker>(robot, world, obstacles_only);
+  return SceneSetup{robot, world, checker, obstacle_checker, IkProblem(robot, scene.goal.position)};
+}
+
+IkProblem SceneSetup::problemWithPenalty() const {
+  IkProblem p = problem;
+  if (checker->options().penalty_weight > 0.0) p.addTerm(std::make_shared<CollisionPenalty>(checker));
+  return p;
+}
+
+}  // namespace arcik

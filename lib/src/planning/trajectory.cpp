@@ -1,0 +1,133 @@
+#include "arcik/planning/trajectory.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <optional>
+
+#include "arcik/cost/closeness_term.hpp"
+#include "arcik/cost/collision_penalty.hpp"
+#include "arcik/errors.hpp"
+#include "arcik/kinematics/forward_kinematics.hpp"
+
+namespace arcik {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double secondsSince(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+
+// The seed of candidate b for target a (a splitmix64 finaliser of the mix).
+std::uint64_t mixSeed(std::uint64_t seed, std::uint64_t a, std::uint64_t b) {
+  std::uint64_t z = seed ^ (0x9e3779b97f4a7c15ULL * (a + 1)) ^ (0xc2b2ae3d27d4eb4fULL * (b + 1));
+  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
+  z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
+  return z ^ (z >> 31);
+}
+
+std::string fmt(const char* f, double a, double b = 0) {
+  char buf[256];
+  std::snprintf(buf, sizeof buf, f, a, b);
+  return buf;
+}
+
+}  // namespace
+
+PlanResult straightSegment(const MotionPlanner& planner, const Eigen::VectorXd& a, const Eigen::VectorXd& b,
+                           const Eigen::Vector3d* target) {
+  PlanResult seg;
+  seg.planner = "straight";
+  seg.status = PlanStatus::Exact;
+  seg.message = "straight joint-space motion";
+  const int n = std::max(1, static_cast<int>(std::ceil((b - a).norm() / planner.options().waypoint_spacing_rad)));
+  std::vector<Eigen::VectorXd> wp;
+  for (int j = 0; j <= n; ++j) wp.push_back(a + (b - a) * (double(j) / n));
+  return planner.finishPath(std::move(seg), std::move(wp), target);
+}
+
+Trajectory planThrough(const MotionPlanner& planner, const Eigen::VectorXd& start,
+                       const std::vector<Eigen::Vector3d>& targets, std::shared_ptr<const Solver> ik,
+                       const ChainOptions& chain) {
+  chain.validate();
+  if (!ik) throw ParameterError("ik", "must not be null");
+  const PlannerOptions& options = planner.options();
+  const std::shared_ptr<const Robot>& robot_ptr = planner.checker().robotPtr();
+  const Robot& robot = *robot_ptr;
+  Trajectory tr;
+  tr.targets = targets;
+  if (const std::string why = planner.startProblem(start); !why.empty()) {
+    tr.status = PlanStatus::InvalidStart;
+    tr.message = why;
+    return tr;
+  }
+  std::shared_ptr<const CollisionPenalty> penalty;
+  if (chain.penalize_collisions) penalty = std::make_shared<CollisionPenalty>(planner.checkerPtr());
+  Eigen::VectorXd prev = start;
+  tr.waypoints.push_back(start);
+  tr.tip_path.push_back(tipPosition(robot, start));
+  for (std::size_t k = 0; k < targets.size(); ++k) {
+    if (planner.stopRequested()) {
+      tr.status = PlanStatus::Interrupted;
+      tr.message = "interrupted before target " + std::to_string(k);
+      return tr;
+    }
+    // IK: candidates, keep the valid one closest to the previous configuration.
+    const auto t_ik = Clock::now();
+    std::optional<Eigen::VectorXd> chosen;
+    double best_residual = kInfinity;
+    for (int c = 0; c < chain.candidates; ++c) {
+      IkProblem problem(robot_ptr, targets[k]);
+      if (chain.penalize_collisions) problem.addTerm(penalty);
+      SolveOptions o = chain.solve;
+      if (!o.stop) o.stop = options.stop;
+      o.seed = mixSeed(chain.solve.seed, k, static_cast<std::uint64_t>(c));
+      o.tolerance_mm = options.goal.tolerance_mm;
+      if (chain.closest_to_previous) {
+        problem.addTerm(std::make_shared<ClosenessTerm>(prev, chain.closeness_weight));
+        o.initial_guess = prev;
+      }
+      const SolveResult res = ik->solve(problem, o);
+      best_residual = std::min(best_residual, res.error_mm);
+      if (!res.converged() || !planner.isValid(res.theta)) continue;
+      if (!chosen || (res.theta - prev).norm() < (*chosen - prev).norm()) chosen = res.theta;
+      if (!chain.closest_to_previous) break;  // independent IK: the first valid solution
+    }
+    tr.ik_time_ms += 1e3 * secondsSince(t_ik);
+    if (!chosen && planner.stopRequested()) {
+      tr.status = PlanStatus::Interrupted;
+      tr.message = "interrupted while solving IK for target " + std::to_string(k);
+      return tr;
+    }
+    if (!chosen) {
+      tr.status = PlanStatus::InvalidGoal;
+      tr.message = "target " + std::to_string(k) +
+                   fmt(": no collision-free IK solution within %.4g mm (best residual %.4g mm)",
+                       options.goal.tolerance_mm, best_residual);
+      return tr;
+    }
+    // Motion: straight when valid, planned around obstacles otherwise.
+    const PlanResult seg = planner.checkMotion(prev, *chosen) ? straightSegment(planner, prev, *chosen, &targets[k])
+                                                              : planner.planToConfiguration(prev, *chosen);
+    tr.planning_time_s += seg.planning_time_s;
+    tr.segments.push_back(seg);
+    if (!seg.solved()) {
+      tr.status = seg.status;
+      tr.message = "segment to target " + std::to_string(k) + ": " + toString(seg.status) + ": " + seg.message;
+      return tr;
+    }
+    tr.min_clearance_mm = std::min(tr.min_clearance_mm, seg.min_clearance_mm);
+    for (std::size_t j = 1; j < seg.waypoints.size(); ++j) {
+      tr.waypoints.push_back(seg.waypoints[j]);
+      tr.tip_path.push_back(seg.tip_path[j]);
+    }
+    tr.joint_jumps_rad.push_back((*chosen - prev).norm());
+    tr.targets_theta.push_back(*chosen);
+    tr.target_errors_mm.push_back((tipPosition(robot, *chosen) - targets[k]).norm());
+    prev = *chosen;
+  }
+  tr.status = PlanStatus::Exact;
+  tr.message = "every target reached";
+  return tr;
+}
+
+}  // namespace arcik
