@@ -53,7 +53,7 @@ set(ARCIK_SRC ${CMAKE_CURRENT_SOURCE_DIR}/lib/src)
 set(ARCIK_CORE_DIRS model kinematics cost ik)
 set(ARCIK_COLLISION_DIRS collision)
 set(ARCIK_PLANNING_DIRS planning)
-set(ARCIK_IO_DIRS io analysis)
+set(ARCIK_IO_DIRS io)
 set(ARCIK_COLLISION_FILES ik/collision_aware.cpp cost/collision_penalty.cpp)
 set(ARCIK_COMPONENTS core collision planning io)
 
