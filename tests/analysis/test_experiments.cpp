@@ -27,8 +27,9 @@ ExperimentPlan smallPlan() {
 
 TEST_CASE("experimentSeed is a fixed function of every coordinate", "[experiments]") {
   // Pinned value: the seeds (and so the published records) must not change across platforms.
+  // deriveSeed(deriveSeed(1, fnv1a("pso"), 1), 0, 0) (arcik/seed.hpp).
   const std::uint64_t s = experimentSeed(1, "pso", 1, 0, 0);
-  CHECK(s == 15500168308383574629ULL);
+  CHECK(s == 17202857748154000423ULL);
   std::set<std::uint64_t> seeds{s};
   seeds.insert(experimentSeed(2, "pso", 1, 0, 0));
   seeds.insert(experimentSeed(1, "abc", 1, 0, 0));

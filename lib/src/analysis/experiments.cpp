@@ -8,17 +8,11 @@
 #include "arcik/errors.hpp"
 #include "arcik/ik/problem.hpp"
 #include "arcik/ik/solver_factory.hpp"
+#include "arcik/seed.hpp"
 
 namespace arcik {
 
 namespace {
-
-std::uint64_t splitmix(std::uint64_t x) {
-  std::uint64_t z = x + 0x9e3779b97f4a7c15ULL;
-  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
-  z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
-  return z ^ (z >> 31);
-}
 
 // FNV-1a: a fixed, portable string hash (std::hash is implementation-defined).
 std::uint64_t fnv1a(const std::string& s) {
@@ -101,11 +95,8 @@ void ExperimentPlan::validate() const {
 Eigen::Vector3d lineTarget(double t) { return {10.0 * t, 0.0, 360.0 - 10.0 * t}; }
 
 std::uint64_t experimentSeed(std::uint64_t base, const std::string& solver, int experiment, int point, int run) {
-  std::uint64_t h = splitmix(base);
-  h = splitmix(h ^ fnv1a(solver));
-  h = splitmix(h ^ static_cast<std::uint64_t>(experiment));
-  h = splitmix(h ^ static_cast<std::uint64_t>(point));
-  return splitmix(h ^ static_cast<std::uint64_t>(run));
+  const std::uint64_t per_experiment = deriveSeed(base, fnv1a(solver), static_cast<std::uint64_t>(experiment));
+  return deriveSeed(per_experiment, static_cast<std::uint64_t>(point), static_cast<std::uint64_t>(run));
 }
 
 std::vector<SolveRecord> runExperiment1(const Robot& robot, const ExperimentPlan& plan,

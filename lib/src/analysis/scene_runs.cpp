@@ -4,17 +4,11 @@
 
 #include "arcik/errors.hpp"
 #include "arcik/ik/solver_factory.hpp"
+#include "arcik/seed.hpp"
 
 namespace arcik {
 
 namespace {
-
-std::uint64_t splitmix(std::uint64_t x) {
-  std::uint64_t z = x + 0x9e3779b97f4a7c15ULL;
-  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
-  z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
-  return z ^ (z >> 31);
-}
 
 Summary summaryOf(const std::vector<double>& values) { return values.empty() ? Summary{} : summarize(values); }
 
@@ -43,7 +37,7 @@ SceneRunPlan scenePlan(const Scene& scene) {
 
 std::uint64_t sceneRunSeed(std::uint64_t base, int run) {
   if (run <= 0) return base;
-  return splitmix(splitmix(base) ^ static_cast<std::uint64_t>(run));
+  return deriveSeed(base, 0, static_cast<std::uint64_t>(run));  // batchSeed(base, run)
 }
 
 std::vector<SceneRun> runScene(const SceneSetup& setup, const SceneRunPlan& plan, const SceneRunProgress& progress) {

@@ -8,19 +8,12 @@
 #include <thread>
 
 #include "arcik/errors.hpp"
+#include "arcik/seed.hpp"
 
 namespace arcik {
 
 std::uint64_t batchSeed(std::uint64_t seed, std::size_t index) {
-  // splitmix64 (Steele, Lea & Flood 2014) of the seed, then of the index mixed in: neighbouring
-  // indices and seeds give unrelated streams.
-  auto mix = [](std::uint64_t z) {
-    z += 0x9e3779b97f4a7c15ULL;
-    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
-    z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
-    return z ^ (z >> 31);
-  };
-  return mix(mix(seed) ^ static_cast<std::uint64_t>(index));
+  return deriveSeed(seed, 0, static_cast<std::uint64_t>(index));
 }
 
 std::vector<SolveResult> solveBatch(const Solver& solver, const IkProblem& base,

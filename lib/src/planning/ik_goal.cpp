@@ -7,20 +7,9 @@
 #include "arcik/limits.hpp"
 #include "arcik/kinematics/forward_kinematics.hpp"
 #include "arcik/planning/state_space.hpp"
+#include "arcik/seed.hpp"
 
 namespace arcik {
-namespace {
-
-// splitmix64 of (seed, k): independent, reproducible seeds per attempt.
-std::uint64_t attemptSeed(std::uint64_t seed, int k) {
-  std::uint64_t z = seed + 0x9e3779b97f4a7c15ULL * (static_cast<std::uint64_t>(k) + 1);
-  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
-  z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
-  return z ^ (z >> 31);
-}
-
-}  // namespace
-
 void IkGoalOptions::validate() const {
   require(std::isfinite(tolerance_mm) && tolerance_mm > 0.0 && tolerance_mm <= kMaxMillimetres,
           "IkGoalOptions::tolerance_mm", "must be in (0, 1e9] mm");
@@ -44,7 +33,7 @@ IkGoalSampler::IkGoalSampler(ompl::base::SpaceInformationPtr si, std::shared_ptr
 
 std::optional<Eigen::VectorXd> IkGoalSampler::attempt(int k, double time_limit_ms) const {
   SolveOptions o = options_.solve;
-  o.seed = attemptSeed(options_.seed, k);
+  o.seed = deriveSeed(options_.seed, 0, static_cast<std::uint64_t>(k));  // independent, reproducible per attempt
   if (time_limit_ms > 0.0) o.time_limit_ms = o.time_limit_ms > 0.0 ? std::min(o.time_limit_ms, time_limit_ms) : time_limit_ms;
   const SolveResult r = solver_->solve(problem_, o);
   if (!r.converged()) return std::nullopt;

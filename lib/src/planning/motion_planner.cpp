@@ -23,6 +23,7 @@
 #include "arcik/planning/planner_factory.hpp"
 #include "arcik/planning/state_space.hpp"
 #include "arcik/planning/validity_checker.hpp"
+#include "arcik/seed.hpp"
 
 namespace arcik {
 namespace ob = ompl::base;
@@ -32,13 +33,6 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 double secondsSince(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
-
-std::uint64_t mixSeed(std::uint64_t seed, std::uint64_t a, std::uint64_t b) {
-  std::uint64_t z = seed ^ (0x9e3779b97f4a7c15ULL * (a + 1)) ^ (0xc2b2ae3d27d4eb4fULL * (b + 1));
-  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
-  z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
-  return z ^ (z >> 31);
-}
 
 std::string fmt(const char* f, double a, double b = 0, double c = 0) {
   char buf[256];
@@ -345,7 +339,7 @@ Trajectory MotionPlanner::planThrough(const Eigen::VectorXd& start, const std::v
       if (chain.penalize_collisions) problem.addTerm(penalty);
       SolveOptions o = chain.solve;
       if (!o.stop) o.stop = options_.stop;
-      o.seed = mixSeed(chain.solve.seed, k, static_cast<std::uint64_t>(c));
+      o.seed = deriveSeed(chain.solve.seed, static_cast<std::uint64_t>(k), static_cast<std::uint64_t>(c));
       o.tolerance_mm = options_.goal.tolerance_mm;
       if (chain.closest_to_previous) {
         problem.addTerm(std::make_shared<ClosenessTerm>(prev, chain.closeness_weight));

@@ -45,8 +45,8 @@ struct ExperimentPlan {
 // The target of experiment 2 at line parameter t (paper section 4.2).
 Eigen::Vector3d lineTarget(double t);
 
-// The seed of one solve: a splitmix64 chain over the base seed, the solver's name, the
-// experiment, the point and the run. It depends on the solver's name, not on its position in
+// The seed of one solve: deriveSeed(deriveSeed(base, fnv1a(solver), experiment), point, run)
+// (arcik/seed.hpp). It depends on the solver's name, not on its position in
 // the list, so a solve gives the same result whichever other solvers run beside it.
 std::uint64_t experimentSeed(std::uint64_t base, const std::string& solver, int experiment, int point, int run);
 

@@ -3,7 +3,7 @@
 // behind apps/plan_scene and the confined-environment experiment (paper section 4.3). No files
 // and no printing here.
 //
-// Seeds: run 0 uses the base seed itself and run i > 0 a splitmix64 hash of (base, i), so a
+// Seeds: run 0 uses the base seed itself and run i > 0 deriveSeed(base, 0, i) (arcik/seed.hpp), so a
 // single run (`plan_scene --seed S`) is reproducible from its recorded seed alone:
 // `--seed <seed of run i> --runs 1` repeats run i exactly.
 

@@ -9,6 +9,8 @@
 #include <string>
 #include <vector>
 
+#include "arcik/model/geometry.hpp"  // rotationFromRpy
+
 namespace arcik {
 
 // A triangle mesh (from an STL file, or built in code).
@@ -59,8 +61,5 @@ struct Obstacle {
   // that is not finite or whose linear part is not a rotation.
   void validate() const;
 };
-
-// Rotation from roll, pitch, yaw (extrinsic x, then y, then z: R = Rz(yaw) Ry(pitch) Rx(roll)).
-Eigen::Matrix3d rotationFromRpy(const Eigen::Vector3d& rpy);
 
 }  // namespace arcik

@@ -18,7 +18,7 @@
 
 namespace arcik {
 
-// The seed solveBatch uses for target `index` (a splitmix64 hash of both).
+// The seed solveBatch uses for target `index`: deriveSeed(seed, 0, index) (arcik/seed.hpp).
 std::uint64_t batchSeed(std::uint64_t seed, std::size_t index);
 
 // Solves base.withTarget(targets[i]) for every i with `options` (seed replaced by

@@ -7,13 +7,15 @@
 #include <cmath>
 #include <cstdint>
 
+#include "arcik/seed.hpp"
+
 namespace arcik::detail {
 
 // Thread safety: not thread-safe; one generator per solve call (scratch state).
 class Rng {
  public:
   explicit Rng(std::uint64_t seed) : zig_(&ziggurat()) {
-    for (auto& word : s_) word = splitmix(seed);
+    for (auto& word : s_) word = splitmix64Next(seed);
   }
   std::uint64_t next() {
     const std::uint64_t result = rotl(s_[0] + s_[3], 23) + s_[0];
@@ -81,12 +83,6 @@ class Rng {
 
  private:
   static std::uint64_t rotl(std::uint64_t x, int k) { return (x << k) | (x >> (64 - k)); }
-  static std::uint64_t splitmix(std::uint64_t& x) {
-    std::uint64_t z = (x += 0x9e3779b97f4a7c15ULL);
-    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
-    z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
-    return z ^ (z >> 31);
-  }
   // Beyond R, from the base layer: R + a with a = -log(U1) / R, kept when -2 log(U2) >= a^2.
   double normalTail(bool negative);
   std::uint64_t s_[4];
