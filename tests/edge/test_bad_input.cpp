@@ -269,7 +269,8 @@ TEST_CASE("E23 every length, radius, size, angle, margin, weight and tolerance i
   for (const double bad : {1e300, 2e9, 1e-9, 1e-300}) {
     Section s;
     s.length = bad;
-    CHECK_THROWS_WITH(Robot({s}), Catch::Contains("section 1: length must be in [1e-6, 1e9] mm"));
+    CHECK_THROWS_WITH(Robot({s}), Catch::StartsWith("sections[0].length: must be ") &&
+                                      (Catch::Contains("<= 1e9 mm") || Catch::Contains(">= 1e-6 mm")));
   }
   Section s;
   s.radius = 1e10;
@@ -277,20 +278,24 @@ TEST_CASE("E23 every length, radius, size, angle, margin, weight and tolerance i
   s = Section();
   s.length = 1e9;
   CHECK_NOTHROW(Robot({s}));
-  // Angles: one full turn either way (bounds of 1e300 gave the same useless answer everywhere).
+  // Angles: one full turn either way, as in scene files (bounds of 1e300 gave the same useless
+  // answer everywhere; 120 is degrees).
   s = Section();
   s.theta_max = 1e300;
-  CHECK_THROWS_WITH(Robot({s}), Catch::Contains("theta bounds must be within +-1e5 rad"));
+  CHECK_THROWS_WITH(Robot({s}), Catch::StartsWith("sections[0].theta_max: 1e+300 is beyond one turn"));
+  s = Section();
+  s.theta_max = 120;
+  CHECK_THROWS_WITH(Robot({s}), Catch::StartsWith("sections[0].theta_max: 120 is beyond one turn"));
   s = Section();
   s.phi = -2e5;
-  CHECK_THROWS_WITH(Robot({s}), Catch::Contains("phi must be within +-1e5 rad"));
+  CHECK_THROWS_WITH(Robot({s}), Catch::StartsWith("sections[0].phi: -200000 is beyond one turn"));
   s = Section();
   s.phi_free = true;
   s.phi_min = -1e6;
-  CHECK_THROWS_WITH(Robot({s}), Catch::Contains("phi bounds must be within +-1e5 rad"));
+  CHECK_THROWS_WITH(Robot({s}), Catch::StartsWith("sections[0].phi_min: -1e+06 is beyond one turn"));
   s = Section();
-  s.theta_min = -1e5;  // beyond a full turn is allowed (a section may curl)
-  s.theta_max = 1e5;
+  s.theta_min = -2.0 * kPi;  // a full turn either way is allowed (a section may curl into a circle)
+  s.theta_max = 2.0 * kPi;
   CHECK_NOTHROW(Robot({s}));
   // Options.
   SolveOptions o;

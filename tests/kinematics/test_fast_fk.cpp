@@ -290,8 +290,8 @@ TEST_CASE("shape values within a few ulp of libm on both paths", "[fk][math]") {
   // quarter-angle polynomials, beyond that the reduced sin/cos and the general form.
   std::vector<Section> s(1);
   s[0].length = 1.0;
-  s[0].theta_min = -7.0;
-  s[0].theta_max = 7.0;
+  s[0].theta_min = -2.0 * kPi;  // the robot's bounds (one turn); the FK is evaluated beyond them
+  s[0].theta_max = 2.0 * kPi;
   const Robot one(s, "one");
   double worst = 0.0;
   const int n = 200001;
@@ -321,10 +321,11 @@ TEST_CASE("bending planes at quarter turns and thetas beyond pi", "[fk][batch]")
   for (int k = 0; k < 6; ++k) {
     s[static_cast<std::size_t>(k)].length = 30.0 + 10.0 * k;
     s[static_cast<std::size_t>(k)].phi = phis[k];
-    s[static_cast<std::size_t>(k)].theta_min = -6.5;
-    s[static_cast<std::size_t>(k)].theta_max = 6.5;
+    s[static_cast<std::size_t>(k)].theta_min = -2.0 * kPi;
+    s[static_cast<std::size_t>(k)].theta_max = 2.0 * kPi;
   }
-  s[1].phi_free = true;  // a free plane is never a quarter turn
+  s[1].phi_free = true;  // a free plane is never a quarter turn (its fixed phi must then stay 0)
+  s[1].phi = 0.0;
   const Robot robot(s, "quarters");
   for (int k = 0; k < 6; ++k) {
     const int expected = k == 1 ? -1 : turns[k];

@@ -217,7 +217,7 @@ TEST_CASE("invalid robots and configurations throw ModelError", "[fk][model]") {
   s.phi_min = 2;
   s.phi_max = 1;
   CHECK_THROWS_AS(bad(s), ModelError);
-  CHECK_THROWS_WITH(bad(Section{0.0}), Catch::Contains("section 1: length"));
+  CHECK_THROWS_WITH(bad(Section{0.0}), Catch::StartsWith("sections[0].length: must be > 0 mm"));
   const Robot r = dcmSCdcr();
   CHECK_THROWS_AS(tipPosition(r, Eigen::VectorXd::Zero(3)), ModelError);
   CHECK_THROWS_AS(presetRobot("nope"), ModelError);

@@ -15,21 +15,41 @@ class Error : public std::runtime_error {
 };
 
 // A robot description that cannot describe a physical robot (non-positive length, empty,
-// inverted or non-finite bounds, ...).
+// inverted or non-finite bounds, ...). An error about one section names it: section() is its
+// 0-based index in Robot::sections() (as in a scene's robot.sections[k]) and field() the
+// Section member ("theta_max"); what() is then "sections[k].field: message". Errors about the
+// whole robot or a configuration have section() == -1 and an empty field().
 class ModelError : public Error {
  public:
-  using Error::Error;
+  explicit ModelError(const std::string& message) : Error(message), message_(message) {}
+  ModelError(int section, std::string field, const std::string& message)
+      : Error("sections[" + std::to_string(section) + "]." + field + ": " + message),
+        section_(section),
+        field_(std::move(field)),
+        message_(message) {}
+  int section() const noexcept { return section_; }
+  const std::string& field() const noexcept { return field_; }
+  // The message without the "sections[k].field: " prefix.
+  const std::string& message() const noexcept { return message_; }
+
+ private:
+  int section_ = -1;
+  std::string field_;
+  std::string message_;
 };
 
-// A parameter outside its allowed range. `field()` names it, e.g. "PsoParams::inertia".
+// A parameter outside its allowed range. `field()` names it, e.g. "PsoParams::inertia";
+// `message()` says what is wrong; what() is "field: message".
 class ParameterError : public Error {
  public:
   ParameterError(std::string field, const std::string& message)
-      : Error(field + ": " + message), field_(std::move(field)) {}
+      : Error(field + ": " + message), field_(std::move(field)), message_(message) {}
   const std::string& field() const noexcept { return field_; }
+  const std::string& message() const noexcept { return message_; }
 
  private:
   std::string field_;
+  std::string message_;
 };
 
 // Throws ParameterError(field, message) when `ok` is false. Used by every validate().

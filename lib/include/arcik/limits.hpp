@@ -22,11 +22,10 @@ constexpr double kMaxMeshScale = 1e9;
 constexpr double kMinMotionToleranceMm = 1e-6;
 constexpr double kMinWaypointSpacingRad = 1e-6;
 constexpr double kMaxWaypointSpacingRad = 1e3;
-// Section angles (phi, theta and phi bounds), rad: the range of the fast reduced sin/cos
-// (kinematics/fast_math.hpp). Sections may curl beyond a full turn, but bounds of 1e300 let
-// the solvers wander where every configuration is as useless as any other. Scene files are
-// stricter: |angle| <= 2 pi there (larger values are degrees written by mistake).
-constexpr double kMaxAngleRad = 1e5;
+// Section angles (phi, theta and phi bounds), rad: one full turn either way, in the API
+// (Robot) and in scene files alike. A larger value is degrees written as radians (90, 120);
+// the 1e-9 rad of slack admits 2 pi rounded to the last digit.
+constexpr double kMaxAngleRad = 6.283185307179586 + 1e-9;
 // Population size times the number of variables: the solvers keep a few population matrices
 // (about 60 bytes per entry at the most, GA), so this bounds a solve's memory near 1.2 GB. A
 // population of 10^6 on a 1000-section robot would need over 100 GB.

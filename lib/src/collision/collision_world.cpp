@@ -202,10 +202,7 @@ CollisionWorld::CollisionWorld(std::vector<Obstacle> obstacles) : obstacles_(std
     try {
       o.validate();
     } catch (const ParameterError& e) {
-      std::string msg = e.what();
-      const std::string prefix = e.field() + ": ";
-      if (msg.compare(0, prefix.size(), prefix) == 0) msg.erase(0, prefix.size());
-      throw ParameterError(e.field(), where + " (" + msg + ")");
+      throw ParameterError(e.field(), where + " (" + e.message() + ")");
     }
     if (o.name.empty()) o.name = where;
     impl->mesh.push_back(o.type == ShapeType::Mesh ? makeMesh(o) : nullptr);

@@ -18,6 +18,7 @@
 
 #include "arcik/ik/solver_factory.hpp"
 #include "arcik/limits.hpp"
+#include "arcik/model/geometry.hpp"
 #include "arcik/model/presets.hpp"
 #include "arcik/planning/planner_factory.hpp"
 
@@ -25,7 +26,6 @@ namespace arcik {
 
 using detail::fieldName;
 using detail::validateSceneObstacle;
-using detail::withoutField;
 
 namespace {
 
@@ -368,7 +368,7 @@ class Parser {
       fail(v, shown(s) + " underflows to 0 (non-zero numbers must be at least 2.2e-308 in magnitude; write 0 for zero)");
     if (r.angle) {
       // No sensible scene angle exceeds a full turn; 90 or 120 is someone writing degrees.
-      if (std::abs(x) > kTwoPi + 1e-9)
+      if (std::abs(x) > kMaxAngleRad)
         fail(v, num(x) + " looks like degrees; scene angles are radians (|angle| <= 2 pi)");
       return x;
     }
@@ -548,8 +548,8 @@ Value MapReader::operator[](const std::string& name) const {
 const Keys kTopKeys = {{"robot", kRequired},     {"obstacles", kOptional}, {"start", kOptional},
                        {"goal", kRequired},      {"solver", kOptional},    {"collision", kOptional},
                        {"planning", kOptional}};
-const Keys kRobotKeys = {{"preset", kOptional}, {"name", kOptional}, {"radius", kOptional},
-                         {"sections", kOptional}};
+const Keys kRobotKeys = {{"preset", kOptional},   {"name", kOptional}, {"radius", kOptional},
+                         {"sections", kOptional}, {"rotation", kOptional}};
 const Keys kSectionKeys = {{"length", kOptional},   {"phi", kOptional},     {"theta_min", kOptional},
                            {"theta_max", kOptional}, {"phi_free", kOptional}, {"phi_min", kOptional},
                            {"phi_max", kOptional},   {"radius", kOptional}};
@@ -593,15 +593,6 @@ const std::vector<ShapeSpec>& shapeSpecs() {
   return specs;
 }
 
-// R = Rz(yaw) Ry(pitch) Rx(roll), the convention of rotationFromRpy (collision/obstacle.hpp);
-// written out here so that the loader does not depend on the collision implementation.
-Eigen::Matrix3d rpyRotation(const Eigen::Vector3d& rpy) {
-  return (Eigen::AngleAxisd(rpy.z(), Eigen::Vector3d::UnitZ()) *
-          Eigen::AngleAxisd(rpy.y(), Eigen::Vector3d::UnitY()) *
-          Eigen::AngleAxisd(rpy.x(), Eigen::Vector3d::UnitX()))
-      .toRotationMatrix();
-}
-
 class SceneReader {
  public:
   SceneReader(Parser& p, std::string base_dir) : p_(p), base_dir_(std::move(base_dir)) {}
@@ -639,20 +630,18 @@ class SceneReader {
         s.radius = radius;
         sections.assign(items.size(), s);
       }
-      for (std::size_t k = 0; k < items.size(); ++k) section(items[k], sections[k], !preset);
+      for (std::size_t k = 0; k < items.size(); ++k) section(items[k], sections[k], !preset, static_cast<int>(k));
     }
     if (m.has("name")) name = p_.text(m["name"]);
+    RotationConvention rotation = RotationConvention::webster_jones;
+    if (m.has("rotation"))
+      rotation = rotationConventionFromName(p_.choice(m["rotation"], rotationConventionNames(), "rotation convention"));
     try {
-      return Robot(sections, name);
+      return Robot(sections, name, rotation);
     } catch (const ModelError& e) {
-      // The checks above should catch everything first; point at the section the model names.
-      std::string what = e.what();
-      unsigned k = 0;
-      if (std::sscanf(what.c_str(), "section %u: ", &k) == 1 && k >= 1 && k <= items.size()) {
-        what = what.substr(what.find(": ") + 2);
-        p_.fail(items[k - 1], what);
-      }
-      p_.fail(v, what);
+      // section() already applied the model's rules to every entry; a preset's own sections
+      // are valid, so this is about the robot as a whole.
+      p_.fail(v, e.what());
     }
   }
 
@@ -778,30 +767,44 @@ class SceneReader {
 
  private:
   // Reads one section entry over `s` (the preset's section, or the defaults): only the keys
-  // given change. `need_length`: a new robot's sections must give their length.
-  void section(const Value& v, Section& s, bool need_length) {
+  // given change. `need_length`: a new robot's sections must give their length. Then the
+  // model's rules (validateSection), reported at the key they concern; the rules about keys
+  // given without effect are checked here too, since a key may repeat its default.
+  void section(const Value& v, Section& s, bool need_length, int index) {
     const MapReader m(p_, v, kSectionKeys);
     if (need_length && !m.has("length")) p_.fail(m["length"], "required key is missing (mm)");
     if (m.has("length")) s.length = p_.number(m["length"], kSectionLength);
     if (m.has("phi")) s.phi = p_.number(m["phi"], kAngle);
     if (m.has("theta_min")) s.theta_min = p_.number(m["theta_min"], kAngle);
     if (m.has("theta_max")) s.theta_max = p_.number(m["theta_max"], kAngle);
-    if (m.has("phi_free")) s.phi_free = p_.boolean(m["phi_free"]);
+    if (m.has("phi_free")) {
+      const bool was_free = s.phi_free;
+      s.phi_free = p_.boolean(m["phi_free"]);
+      // Over a preset's section: a plane made free forgets its fixed phi; one made fixed, the
+      // bounds of its variable (neither is used any more).
+      const Section defaults;
+      if (s.phi_free && !was_free && !m.has("phi")) s.phi = defaults.phi;
+      if (!s.phi_free && was_free) s.phi_min = defaults.phi_min, s.phi_max = defaults.phi_max;
+    }
     if (m.has("phi_min")) s.phi_min = p_.number(m["phi_min"], kAngle);
     if (m.has("phi_max")) s.phi_max = p_.number(m["phi_max"], kAngle);
     if (m.has("radius")) s.radius = p_.number(m["radius"], kRadius);
-    if (!(s.theta_min < s.theta_max))
-      p_.fail(m[m.has("theta_max") ? "theta_max" : "theta_min"],
-              "theta_min (" + num(s.theta_min) + ") must be < theta_max (" + num(s.theta_max) + ")");
     if (s.phi_free) {
       if (m.has("phi"))
         p_.fail(m["phi"], "has no effect when phi_free is true (phi is then a variable in [phi_min, phi_max])");
-      if (!(s.phi_min < s.phi_max))
-        p_.fail(m[m.has("phi_max") ? "phi_max" : "phi_min"],
-                "phi_min (" + num(s.phi_min) + ") must be < phi_max (" + num(s.phi_max) + ")");
     } else {
       for (const char* k : {"phi_min", "phi_max"})
         if (m.has(k)) p_.fail(m[k], "has no effect unless phi_free is true");
+    }
+    try {
+      validateSection(s, index);
+    } catch (const ModelError& e) {
+      // At the key the rule names, else its partner in an ordering rule, else the entry.
+      std::string key = e.field();
+      if (!m.has(key) && key == "theta_max") key = "theta_min";
+      if (!m.has(key) && key == "phi_max") key = "phi_min";
+      if (m.has(key)) p_.fail(m[key], e.message());
+      p_.fail(v, e.field() + ": " + e.message());
     }
   }
 
@@ -810,7 +813,7 @@ class SceneReader {
     o.type = type;
     const Eigen::Vector3d rpy = m.has("rpy") ? p_.vector3(m["rpy"], kAngle, "[roll, pitch, yaw]")
                                              : Eigen::Vector3d::Zero();
-    o.pose.linear() = rpyRotation(rpy);
+    o.pose.linear() = rotationFromRpy(rpy);
     switch (type) {
       case ShapeType::Sphere:
         o.pose.translation() = p_.vector3(m["center"], kAnyCoordinate);
@@ -999,12 +1002,6 @@ std::string fieldName(const std::string& field) {
   return cut == std::string::npos ? field : field.substr(cut + 2);
 }
 
-std::string withoutField(const ParameterError& e) {
-  const std::string what = e.what();
-  const std::string prefix = e.field() + ": ";
-  return what.compare(0, prefix.size(), prefix) == 0 ? what.substr(prefix.size()) : what;
-}
-
 void validateSceneObstacle(const Scene& scene, std::size_t i) {
   const Obstacle& o = scene.obstacles.at(i);
   try {
@@ -1016,7 +1013,7 @@ void validateSceneObstacle(const Scene& scene, std::size_t i) {
     std::string key = "obstacles[" + std::to_string(i) + "]";
     if (field == "mesh") key += ".file";
     else if (field != "pose" && field != "type") key += "." + field;
-    throw scene.errorAt(key, withoutField(e));
+    throw scene.errorAt(key, e.message());
   }
 }
 
@@ -1081,7 +1078,7 @@ Scene parseScene(const std::string& yaml_text, const std::string& display_name) 
   } catch (const ParameterError& e) {
     // Point at the key the field comes from (errorAt falls back to the enclosing section).
     const std::string f = fieldName(e.field());
-    throw scene.errorAt(f == "tolerance_mm" ? "goal.tolerance" : "solver." + f, withoutField(e));
+    throw scene.errorAt(f == "tolerance_mm" ? "goal.tolerance" : "solver." + f, e.message());
   }
   // The same for obstacles and collision options: the library's own validate(), so that the
   // reader and the collision layer cannot drift apart; errors point at the field in the file.
@@ -1090,7 +1087,7 @@ Scene parseScene(const std::string& yaml_text, const std::string& display_name) 
   try {
     scene.collision.validate();
   } catch (const ParameterError& e) {
-    throw scene.errorAt("collision." + fieldName(e.field()), withoutField(e));
+    throw scene.errorAt("collision." + fieldName(e.field()), e.message());
   }
   if (scene.planning.enabled) {
     try {
@@ -1106,7 +1103,7 @@ Scene parseScene(const std::string& yaml_text, const std::string& display_name) 
           {"max_attempts", "goal_attempts"},      {"planner", "planner"}};
       const auto k = keys.find(fieldName(e.field()));
       throw scene.errorAt(k == keys.end() ? "planning" : "planning." + k->second,
-                          k == keys.end() ? e.what() : withoutField(e));
+                          k == keys.end() ? e.what() : e.message());
     }
   }
   return scene;

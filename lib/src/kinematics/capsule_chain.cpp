@@ -6,6 +6,7 @@
 
 #include "arcik/errors.hpp"
 #include "arcik/kinematics/forward_kinematics.hpp"
+#include "arc_rotation.hpp"
 
 namespace arcik {
 
@@ -22,13 +23,13 @@ int numCapsules(const Robot& robot, int capsules_per_section) {
 namespace {
 
 // Sub-arc of length l, angle theta in the plane (cp, sp) = (cos phi, sin phi): the FK's
-// closed form (forward_kinematics.hpp), with the plane's cos/sin given.
-inline void arcStep(double l, double theta, double cp, double sp, Eigen::Matrix3d& r, Eigen::Vector3d& p) {
+// closed form (forward_kinematics.hpp), with the plane's cos/sin given. Within a section the
+// sub-arcs chain with the tangent-continuous rotation (the backbone is the same arc in either
+// convention); the section's end frame takes the robot's (RotationConvention).
+inline void arcStep(double l, double theta, double cp, double sp, RotationConvention rotation, Eigen::Matrix3d& r,
+                    Eigen::Vector3d& p) {
   const detail::ArcShape a = detail::arcShape(theta);
-  const double v = 1.0 - a.c;
-  r << 1.0 - v * cp * cp, -v * cp * sp, a.s * cp,
-      -v * cp * sp, 1.0 - v * sp * sp, a.s * sp,
-      -a.s * cp, -a.s * sp, a.c;
+  r = detail::arcRotation(a.c, a.s, cp, sp, rotation);
   p << l * a.g * cp, l * a.g * sp, l * a.h;
 }
 
@@ -55,7 +56,7 @@ void capsuleChain(const Robot& robot, const Eigen::VectorXd& q, int capsules_per
     }
     const double radius = robot.section(k).radius + arcSagitta(l / n, th / n);
     // One sub-arc transform, chained: O(n) per section, no trigonometry per point.
-    arcStep(l / n, th / n, cp, sp, r_sub, p_sub);
+    arcStep(l / n, th / n, cp, sp, RotationConvention::webster_jones, r_sub, p_sub);
     Eigen::Matrix3d ri = r;
     Eigen::Vector3d pi = p;
     for (int j = 0; j < n; ++j) {
@@ -66,7 +67,7 @@ void capsuleChain(const Robot& robot, const Eigen::VectorXd& q, int capsules_per
         ri = ri * r_sub;
       } else {
         // The section end exactly (no drift carried into the next section).
-        arcStep(l, th, cp, sp, r_full, p_full);
+        arcStep(l, th, cp, sp, robot.rotation(), r_full, p_full);
         pi = p + r * p_full;
         ri = r * r_full;
       }

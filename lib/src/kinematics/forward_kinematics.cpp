@@ -6,6 +6,7 @@
 
 #include "arcik/errors.hpp"
 #include "arcik/kinematics/fast_math.hpp"
+#include "arc_rotation.hpp"
 
 // The 4- and 8-lane kernels and every helper that takes or returns their vectors are always
 // inlined into the AVX2 and AVX-512 clones (see fast_math.hpp), so GCC's note on the ABI of 32-
@@ -41,15 +42,8 @@ ArcShape arcShape(double theta) {
 
 namespace {
 
-// R = Rz(phi) Ry(theta) Rz(-phi) from cos/sin of theta and phi.
-inline Eigen::Matrix3d arcRotation(double c, double s, double cp, double sp) {
-  const double v = 1.0 - c;
-  Eigen::Matrix3d r;
-  r << 1.0 - v * cp * cp, -v * cp * sp, s * cp,
-      -v * cp * sp, 1.0 - v * sp * sp, s * sp,
-      -s * cp, -s * sp, c;
-  return r;
-}
+using detail::arcRotation;
+constexpr RotationConvention kPaper = RotationConvention::paper;
 
 struct SectionState {
   double theta, cp, sp, length;
@@ -68,11 +62,11 @@ void checkQ(const Robot& robot, const Eigen::VectorXd& q) {
 
 }  // namespace
 
-Eigen::Isometry3d arcTransform(double length, double theta, double phi, double t) {
+Eigen::Isometry3d arcTransform(double length, double theta, double phi, double t, RotationConvention rotation) {
   const detail::ArcShape a = detail::arcShape(theta * t);
   const double cp = std::cos(phi), sp = std::sin(phi), l = length * t;
   Eigen::Isometry3d x = Eigen::Isometry3d::Identity();
-  x.linear() = arcRotation(a.c, a.s, cp, sp);
+  x.linear() = arcRotation(a.c, a.s, cp, sp, rotation);
   x.translation() = Eigen::Vector3d(l * a.g * cp, l * a.g * sp, l * a.h);
   return x;
 }
@@ -160,7 +154,10 @@ ARCIK_INLINE void arcFarLanes(D l, D t, D& c, D& s, D& lg, D& lh) {
 // v <- Rz(phi) ((l g, 0, l h) + Ry(theta) Rz(-phi) v): matrix-vector work only, no 3x3 products.
 // Planes at quarter turns (Robot::quarterTurns) permute coordinates instead: the same IEEE
 // operations as the general form with cos/sin phi in {0, +-1}, minus the trivial ones.
-template <class D>
+// Paper = true: the paper's R_k = rot(u, theta) = Rz(-phi) Ry(theta) Rz(phi) (Eq. 13-14,
+// RotationConvention::paper), p_k unchanged: v <- p_k + Rz(-phi) Ry(theta) Rz(phi) v. At
+// phi = 0 and pi it is the form above; at pi/2 and 3 pi/2 the rotation's sin theta changes sign.
+template <bool Paper, class D>
 ARCIK_INLINE void tipStep(int turns, D lg, D lh, D c, D s, D cp, D sp, D& vx, D& vy, D& vz) {
   switch (turns) {
     case 0: {
@@ -170,9 +167,15 @@ ARCIK_INLINE void tipStep(int turns, D lg, D lh, D c, D s, D cp, D sp, D& vx, D&
       return;
     }
     case 1: {
-      const D uy = lg + (c * vy + s * vz);
-      vz = lh + (c * vz - s * vy);
-      vy = uy;
+      if constexpr (Paper) {
+        const D uy = lg + (c * vy - s * vz);
+        vz = lh + (c * vz + s * vy);
+        vy = uy;
+      } else {
+        const D uy = lg + (c * vy + s * vz);
+        vz = lh + (c * vz - s * vy);
+        vy = uy;
+      }
       return;
     }
     case 2: {
@@ -182,17 +185,31 @@ ARCIK_INLINE void tipStep(int turns, D lg, D lh, D c, D s, D cp, D sp, D& vx, D&
       return;
     }
     case 3: {
-      const D uy = lg + (s * vz - c * vy);
-      vz = lh + (c * vz + s * vy);
-      vy = -uy;
+      if constexpr (Paper) {
+        const D uy = lg - (c * vy + s * vz);
+        vz = lh + (c * vz - s * vy);
+        vy = -uy;
+      } else {
+        const D uy = lg + (s * vz - c * vy);
+        vz = lh + (c * vz + s * vy);
+        vy = -uy;
+      }
       return;
     }
     default: {
-      const D wx = cp * vx + sp * vy, wy = cp * vy - sp * vx;
-      const D ux = lg + (c * wx + s * vz), uz = lh + (c * vz - s * wx);
-      vx = cp * ux - sp * wy;
-      vy = sp * ux + cp * wy;
-      vz = uz;
+      if constexpr (Paper) {
+        const D wx = cp * vx - sp * vy, wy = sp * vx + cp * vy;  // Rz(phi) v
+        const D ux = c * wx + s * vz, uz = c * vz - s * wx;      // Ry(theta)
+        vx = cp * (lg + ux) + sp * wy;                            // p_k + Rz(-phi) u
+        vy = sp * (lg - ux) + cp * wy;
+        vz = lh + uz;
+      } else {
+        const D wx = cp * vx + sp * vy, wy = cp * vy - sp * vx;
+        const D ux = lg + (c * wx + s * vz), uz = lh + (c * vz - s * wx);
+        vx = cp * ux - sp * wy;
+        vy = sp * ux + cp * wy;
+        vz = uz;
+      }
     }
   }
 }
@@ -206,8 +223,10 @@ inline void planeOf(const Robot& robot, const Eigen::VectorXd& q, int k, double&
 
 }  // namespace
 
-Eigen::Vector3d tipPosition(const Robot& robot, const Eigen::VectorXd& q) {
-  checkQ(robot, q);
+namespace {
+
+template <bool Paper>
+Eigen::Vector3d tipPositionIn(const Robot& robot, const Eigen::VectorXd& q) {
   double vx = 0.0, vy = 0.0, vz = 0.0;
   int k = robot.numSections() - 1;
   // Two sections at a time in one SSE2 vector: their shape values are independent, so the pair
@@ -221,17 +240,24 @@ Eigen::Vector3d tipPosition(const Robot& robot, const Eigen::VectorXd& q) {
     if (anyLane(!(detail::absolute(th) <= kQuarterMax))) arcFarLanes(len, th, c, sn, lg, lh);
     double cp = 0.0, sp = 0.0;
     if (robot.quarterTurns(k) < 0) planeOf(robot, q, k, cp, sp);
-    tipStep(robot.quarterTurns(k), lg[0], lh[0], c[0], sn[0], cp, sp, vx, vy, vz);
+    tipStep<Paper>(robot.quarterTurns(k), lg[0], lh[0], c[0], sn[0], cp, sp, vx, vy, vz);
     if (robot.quarterTurns(k - 1) < 0) planeOf(robot, q, k - 1, cp, sp);
-    tipStep(robot.quarterTurns(k - 1), lg[1], lh[1], c[1], sn[1], cp, sp, vx, vy, vz);
+    tipStep<Paper>(robot.quarterTurns(k - 1), lg[1], lh[1], c[1], sn[1], cp, sp, vx, vy, vz);
   }
   for (; k >= 0; --k) {
     double c, sn, lg, lh, cp = 0.0, sp = 0.0;
     arcValues(robot.section(k).length, q[robot.thetaIndex(k)], c, sn, lg, lh);
     if (robot.quarterTurns(k) < 0) planeOf(robot, q, k, cp, sp);
-    tipStep(robot.quarterTurns(k), lg, lh, c, sn, cp, sp, vx, vy, vz);
+    tipStep<Paper>(robot.quarterTurns(k), lg, lh, c, sn, cp, sp, vx, vy, vz);
   }
   return {vx, vy, vz};
+}
+
+}  // namespace
+
+Eigen::Vector3d tipPosition(const Robot& robot, const Eigen::VectorXd& q) {
+  checkQ(robot, q);
+  return robot.rotation() == kPaper ? tipPositionIn<true>(robot, q) : tipPositionIn<false>(robot, q);
 }
 
 namespace {
@@ -246,7 +272,7 @@ constexpr int kMaxStaged = 16;
 // vectors of type D (structure of arrays; lanes past `count` compute the straight robot and are
 // dropped). Each vector runs the whole recursion in registers; the sections' shape values are
 // independent of each other, so out-of-order execution overlaps them.
-template <class D>
+template <class D, bool Paper>
 ARCIK_INLINE void tipBlock(const Robot& robot, const double* q, Eigen::Index stride, int count, double* out,
                            Eigen::Index out_stride) {
   constexpr int kLanes = static_cast<int>(sizeof(D) / sizeof(double));
@@ -314,7 +340,7 @@ ARCIK_INLINE void tipBlock(const Robot& robot, const double* q, Eigen::Index str
       } else {
         cp = D{} + robot.cosPhi(k), sp = D{} + robot.sinPhi(k);
       }
-      tipStep(robot.quarterTurns(k), lg, lh, c, sn, cp, sp, vx, vy, vz);
+      tipStep<Paper>(robot.quarterTurns(k), lg, lh, c, sn, cp, sp, vx, vy, vz);
     }
     detail::storeLanes(res + v * kLanes, vx);
     detail::storeLanes(res + kBlock + v * kLanes, vy);
@@ -327,15 +353,23 @@ ARCIK_INLINE void tipBlock(const Robot& robot, const double* q, Eigen::Index str
   }
 }
 
-template <class D>
-ARCIK_INLINE void tipBlocks(const Robot& robot, const Eigen::Ref<const Eigen::MatrixXd>& q, Eigen::Ref<Matrix3X>& tips) {
+template <class D, bool Paper>
+ARCIK_INLINE void tipBlocksIn(const Robot& robot, const Eigen::Ref<const Eigen::MatrixXd>& q, Eigen::Ref<Matrix3X>& tips) {
   constexpr int kBlock = kVectors * static_cast<int>(sizeof(D) / sizeof(double));
   const Eigen::Index n = q.cols();
   for (Eigen::Index first = 0; first < n; first += kBlock) {
     const int count = static_cast<int>(std::min<Eigen::Index>(kBlock, n - first));
-    tipBlock<D>(robot, q.data() + first * q.outerStride(), q.outerStride(), count,
-                tips.data() + first * tips.outerStride(), tips.outerStride());
+    tipBlock<D, Paper>(robot, q.data() + first * q.outerStride(), q.outerStride(), count,
+                       tips.data() + first * tips.outerStride(), tips.outerStride());
   }
+}
+
+template <class D>
+ARCIK_INLINE void tipBlocks(const Robot& robot, const Eigen::Ref<const Eigen::MatrixXd>& q, Eigen::Ref<Matrix3X>& tips) {
+  if (robot.rotation() == kPaper)
+    tipBlocksIn<D, true>(robot, q, tips);
+  else
+    tipBlocksIn<D, false>(robot, q, tips);
 }
 
 // The widths the batched FK can run at on this CPU: 2 lanes (SSE2, the x86-64 baseline) always;
@@ -447,7 +481,7 @@ std::vector<Eigen::Isometry3d> sectionFrames(const Robot& robot, const Eigen::Ve
   Eigen::Isometry3d x = Eigen::Isometry3d::Identity();
   frames.push_back(x);
   for (int k = 0; k < robot.numSections(); ++k) {
-    x = x * arcTransform(robot.section(k).length, robot.theta(q, k), robot.phi(q, k));
+    x = x * arcTransform(robot.section(k).length, robot.theta(q, k), robot.phi(q, k), 1.0, robot.rotation());
     frames.push_back(x);
   }
   return frames;
@@ -464,9 +498,10 @@ Eigen::Isometry3d backbonePose(const Robot& robot, const Eigen::VectorXd& q, int
                                         std::to_string(robot.numSections() - 1) + "]");
   Eigen::Isometry3d x = Eigen::Isometry3d::Identity();
   for (int k = 0; k < section; ++k)
-    x = x * arcTransform(robot.section(k).length, robot.theta(q, k), robot.phi(q, k));
+    x = x * arcTransform(robot.section(k).length, robot.theta(q, k), robot.phi(q, k), 1.0, robot.rotation());
   t = std::clamp(t, 0.0, 1.0);
-  return x * arcTransform(robot.section(section).length, robot.theta(q, section), robot.phi(q, section), t);
+  return x * arcTransform(robot.section(section).length, robot.theta(q, section), robot.phi(q, section), t,
+                          robot.rotation());
 }
 
 Eigen::Vector3d backbonePoint(const Robot& robot, const Eigen::VectorXd& q, double s) {
@@ -477,7 +512,7 @@ Eigen::Vector3d backbonePoint(const Robot& robot, const Eigen::VectorXd& q, doub
     const double l = robot.section(k).length;
     if (s <= l || k + 1 == robot.numSections())
       return (x * arcTransform(l, robot.theta(q, k), robot.phi(q, k), std::min(1.0, s / l))).translation();
-    x = x * arcTransform(l, robot.theta(q, k), robot.phi(q, k));
+    x = x * arcTransform(l, robot.theta(q, k), robot.phi(q, k), 1.0, robot.rotation());
     s -= l;
   }
   return x.translation();  // unreachable: the loop returns in its last section
@@ -496,7 +531,7 @@ Matrix3X backbonePoints(const Robot& robot, const Eigen::VectorXd& q, int sample
     const double l = robot.section(k).length, th = robot.theta(q, k), ph = robot.phi(q, k);
     for (int i = 1; i <= samples_per_section; ++i)
       pts.col(col++) = x * arcTransform(l, th, ph, static_cast<double>(i) / samples_per_section).translation();
-    x = x * arcTransform(l, th, ph);
+    x = x * arcTransform(l, th, ph, 1.0, robot.rotation());
   }
   return pts;
 }
@@ -506,8 +541,11 @@ void positionJacobian(const Robot& robot, const Eigen::VectorXd& q, Matrix3X& ja
   const int n = robot.numSections();
   if (jacobian.cols() != robot.numVariables()) jacobian.resize(3, robot.numVariables());
   const Eigen::Vector3d tip = tipPosition(robot, q);
-  // d tip / d theta_j = R_{j-1} dp_j/dtheta + (R_{j-1} a_j) x (tip - o_j), a_j = Rz(phi) e_y;
-  // d tip / d phi_j   = R_{j-1} dp_j/dphi   + (z_{j-1} - z_j) x (tip - o_j).
+  // d tip / d theta_j = R_{j-1} dp_j/dtheta + (R_{j-1} a_j) x (tip - o_j), a_j the axis of R_j:
+  //   Rz(phi) e_y = (-sin phi, cos phi, 0), or the paper's u = (sin phi, cos phi, 0);
+  // d tip / d phi_j   = R_{j-1} dp_j/dphi   + s (z_{j-1} - z_j) x (tip - o_j), from
+  //   d/dphi Rz(s phi) Ry Rz(-s phi) = s ([e_z] R_j - R_j [e_z]): s = 1, or -1 for the paper's.
+  const bool paper = robot.rotation() == kPaper;
   Eigen::Matrix3d r = Eigen::Matrix3d::Identity();
   Eigen::Vector3d o = Eigen::Vector3d::Zero();
   for (int k = 0; k < n; ++k) {
@@ -515,16 +553,17 @@ void positionJacobian(const Robot& robot, const Eigen::VectorXd& q, Matrix3X& ja
     const detail::ArcShape a = detail::arcShape(st.theta);
     const double l = st.length;
     const Eigen::Vector3d p_local(l * a.g * st.cp, l * a.g * st.sp, l * a.h);
-    const Eigen::Matrix3d rk = arcRotation(a.c, a.s, st.cp, st.sp);
+    const Eigen::Matrix3d rk = arcRotation(a.c, a.s, st.cp, st.sp, robot.rotation());
     const Eigen::Matrix3d r_next = r * rk;
     const Eigen::Vector3d o_next = o + r * p_local;
     const Eigen::Vector3d arm = tip - o_next;
     const Eigen::Vector3d dp_dtheta(l * a.dg * st.cp, l * a.dg * st.sp, l * a.dh);
-    const Eigen::Vector3d axis = r * Eigen::Vector3d(-st.sp, st.cp, 0.0);
+    const Eigen::Vector3d axis = r * Eigen::Vector3d(paper ? st.sp : -st.sp, st.cp, 0.0);
     jacobian.col(robot.thetaIndex(k)) = r * dp_dtheta + axis.cross(arm);
     if (const int i = robot.phiIndex(k); i >= 0) {
       const Eigen::Vector3d dp_dphi(-l * a.g * st.sp, l * a.g * st.cp, 0.0);
-      jacobian.col(i) = r * dp_dphi + (r.col(2) - r_next.col(2)).cross(arm);
+      const Eigen::Vector3d dz = paper ? Eigen::Vector3d(r_next.col(2) - r.col(2)) : Eigen::Vector3d(r.col(2) - r_next.col(2));
+      jacobian.col(i) = r * dp_dphi + dz.cross(arm);
     }
     r = r_next;
     o = o_next;

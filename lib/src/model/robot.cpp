@@ -15,45 +15,63 @@ std::string num(double x) {
   return s.str();
 }
 
-std::string where(std::size_t k) { return "section " + std::to_string(k + 1) + ": "; }
+}  // namespace
 
-void checkSection(const Section& s, std::size_t k) {
-  auto fail = [&](const std::string& what) { throw ModelError(where(k) + what); };
+void validateSection(const Section& s, int k) {
+  auto fail = [&](const char* field, const std::string& what) { throw ModelError(k, field, what); };
   // Bounded both ways (arcik/limits.hpp): 1e300 mm overflows squared positions, 1e-300 mm the
   // curvature theta / length.
-  if (!std::isfinite(s.length) || s.length <= 0.0)
-    fail("length must be a finite number > 0 mm (got " + num(s.length) + ")");
-  if (s.length < kMinSectionLengthMm || s.length > kMaxMillimetres)
-    fail("length must be in [1e-6, 1e9] mm (got " + num(s.length) + ")");
-  if (!std::isfinite(s.phi)) fail("phi must be finite");
-  if (!std::isfinite(s.theta_min) || !std::isfinite(s.theta_max))
-    fail("theta bounds must be finite");
-  const auto turn = [](double a) { return std::abs(a) <= kMaxAngleRad; };
-  if (!turn(s.phi)) fail("phi must be within +-1e5 rad (got " + num(s.phi) + ")");
-  if (!turn(s.theta_min) || !turn(s.theta_max))
-    fail("theta bounds must be within +-1e5 rad (got [" + num(s.theta_min) + ", " + num(s.theta_max) + "])");
-  if (!(s.theta_min < s.theta_max))
-    fail("theta_min must be < theta_max (got " + std::to_string(s.theta_min) + " >= " +
-         std::to_string(s.theta_max) + ")");
+  if (!std::isfinite(s.length)) fail("length", "must be a finite number (got " + num(s.length) + ")");
+  if (!(s.length > 0.0)) fail("length", "must be > 0 mm (got " + num(s.length) + ")");
+  if (s.length < kMinSectionLengthMm) fail("length", "must be >= 1e-6 mm (got " + num(s.length) + ")");
+  if (s.length > kMaxMillimetres) fail("length", "must be <= 1e9 mm (got " + num(s.length) + ")");
   if (!std::isfinite(s.radius) || s.radius < 0.0 || s.radius > kMaxMillimetres)
-    fail("radius must be a finite number in [0, 1e9] mm (got " + num(s.radius) + ")");
+    fail("radius", "must be a finite number in [0, 1e9] mm (got " + num(s.radius) + ")");
+  const auto angle = [&](const char* field, double a) {
+    if (!std::isfinite(a)) fail(field, "must be a finite number (got " + num(a) + ")");
+    if (!(std::abs(a) <= kMaxAngleRad))
+      fail(field, num(a) + " is beyond one turn (|angle| <= 2 pi); angles are radians, not degrees");
+  };
+  angle("phi", s.phi);
+  angle("theta_min", s.theta_min);
+  angle("theta_max", s.theta_max);
+  if (!(s.theta_min < s.theta_max))
+    fail("theta_max", "theta_min (" + num(s.theta_min) + ") must be < theta_max (" + num(s.theta_max) + ")");
   if (s.phi_free) {
-    if (!std::isfinite(s.phi_min) || !std::isfinite(s.phi_max)) fail("phi bounds must be finite");
-    if (!turn(s.phi_min) || !turn(s.phi_max))
-      fail("phi bounds must be within +-1e5 rad (got [" + num(s.phi_min) + ", " + num(s.phi_max) + "])");
-    if (!(s.phi_min < s.phi_max)) fail("phi_min must be < phi_max");
+    if (s.phi != 0.0)
+      fail("phi", "has no effect when phi_free is true (phi is then a variable in [phi_min, phi_max])");
+    angle("phi_min", s.phi_min);
+    angle("phi_max", s.phi_max);
+    if (!(s.phi_min < s.phi_max))
+      fail("phi_max", "phi_min (" + num(s.phi_min) + ") must be < phi_max (" + num(s.phi_max) + ")");
+  } else {
+    const Section defaults;
+    if (s.phi_min != defaults.phi_min) fail("phi_min", "has no effect unless phi_free is true");
+    if (s.phi_max != defaults.phi_max) fail("phi_max", "has no effect unless phi_free is true");
   }
 }
 
-}  // namespace
+const char* rotationConventionName(RotationConvention c) {
+  return c == RotationConvention::paper ? "paper" : "webster_jones";
+}
 
-Robot::Robot(std::vector<Section> sections, std::string name)
-    : name_(std::move(name)), sections_(std::move(sections)) {
+std::vector<std::string> rotationConventionNames() { return {"webster_jones", "paper"}; }
+
+RotationConvention rotationConventionFromName(const std::string& name) {
+  if (name == "webster_jones") return RotationConvention::webster_jones;
+  if (name == "paper") return RotationConvention::paper;
+  throw ModelError("unknown rotation convention '" + name + "' (webster_jones or paper)");
+}
+
+Robot::Robot(std::vector<Section> sections, std::string name, RotationConvention rotation)
+    : name_(std::move(name)), rotation_(rotation), sections_(std::move(sections)) {
   if (sections_.empty()) throw ModelError("a robot needs at least one section");
+  if (rotation_ != RotationConvention::webster_jones && rotation_ != RotationConvention::paper)
+    throw ModelError("rotation: not a RotationConvention");
   std::vector<double> lo, hi;
   for (std::size_t k = 0; k < sections_.size(); ++k) {
     const Section& s = sections_[k];
-    checkSection(s, k);
+    validateSection(s, static_cast<int>(k));
     theta_index_.push_back(static_cast<int>(lo.size()));
     lo.push_back(s.theta_min);
     hi.push_back(s.theta_max);

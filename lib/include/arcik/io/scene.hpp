@@ -132,8 +132,6 @@ namespace detail {
 void validateSceneObstacle(const Scene& scene, std::size_t i);
 // "CollisionOptions::safety_margin" -> "safety_margin".
 std::string fieldName(const std::string& field);
-// A ParameterError's message without its "field: " prefix.
-std::string withoutField(const ParameterError& e);
 // The offset of the first byte of `s` that is not part of a valid UTF-8 sequence, npos if none.
 std::size_t invalidUtf8At(const std::string& s);
 // Input as it may be echoed in a message: valid UTF-8 kept, other bytes and control characters

@@ -7,6 +7,9 @@
 //   R_k = Rz(phi) Ry(theta) Rz(-phi)                       (Webster & Jones 2010, tangent-continuous)
 // For phi = pi/2 this is a rotation about x by -theta. The ratios are evaluated without
 // division at theta = 0 (series below 1e-3 rad), so the straight robot is exact and smooth.
+// A robot built with RotationConvention::paper uses the paper's literal R_k = rot(u, theta),
+// u = (sin phi, cos phi, 0), with p_k unchanged, in every function below (docs/model.md); only
+// where its frames are carried on differs: within a section the backbone is the same arc.
 //
 // Thread safety: reentrant; the free functions read the Robot and write only their own outputs (one per thread).
 
@@ -20,8 +23,10 @@ namespace arcik {
 
 using Matrix3X = Eigen::Matrix<double, 3, Eigen::Dynamic>;
 
-// Rotation and position of the frame at arc fraction t in [0, 1] of one section, in its base frame.
-Eigen::Isometry3d arcTransform(double length, double theta, double phi, double t = 1.0);
+// Rotation and position of the frame at arc fraction t in [0, 1] of one section, in its base
+// frame: the arc of length l t bending by theta t, its rotation in `rotation`.
+Eigen::Isometry3d arcTransform(double length, double theta, double phi, double t = 1.0,
+                               RotationConvention rotation = RotationConvention::webster_jones);
 
 // Tip position only: the hot loop of every solver (no allocation, no 4x4 products).
 Eigen::Vector3d tipPosition(const Robot& robot, const Eigen::VectorXd& q);
@@ -40,7 +45,8 @@ void tipPositionsLanes(const Robot& robot, const Eigen::Ref<const Eigen::MatrixX
                        int lanes);
 }  // namespace detail
 
-// Tip frame; its z axis is the backbone tangent at the tip.
+// Tip frame; its z axis is the backbone tangent at the tip (for RotationConvention::paper only
+// when every phi is 0 or pi).
 Eigen::Isometry3d tipPose(const Robot& robot, const Eigen::VectorXd& q);
 // Frames at the base and at the end of every section: numSections() + 1 entries, base first.
 std::vector<Eigen::Isometry3d> sectionFrames(const Robot& robot, const Eigen::VectorXd& q);

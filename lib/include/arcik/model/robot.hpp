@@ -11,13 +11,29 @@
 
 namespace arcik {
 
+// The rotation R_k of a section's end frame relative to its base frame; the end position is the
+// same in both (paper Eq. 13, Webster & Jones 2010 Eq. 1).
+//   webster_jones: R_k = Rz(phi) Ry(theta) Rz(-phi), a rotation by theta about (-sin phi, cos phi,
+//     0): the frame's z axis is the backbone's tangent (tangent-continuous arcs; the default).
+//   paper: the literal rot(u_k, theta) of Djedili et al. Eq. 13-14, u = (sin phi, cos phi, 0)
+//     (y for phi = 0, x for phi = pi/2), i.e. Rz(-phi) Ry(theta) Rz(phi). It equals webster_jones
+//     for phi = 0 and pi; otherwise the end frame's z axis leaves the tangent (a kink at the joint).
+enum class RotationConvention { webster_jones, paper };
+
+// Names as in scene files ("webster_jones", "paper"); fromName throws ModelError for others.
+const char* rotationConventionName(RotationConvention c);
+std::vector<std::string> rotationConventionNames();
+RotationConvention rotationConventionFromName(const std::string& name);
+
 // Thread safety: immutable after construction; const members may be called from any number of threads.
 class Robot {
  public:
-  // Throws ModelError when the sections do not describe a valid robot.
-  explicit Robot(std::vector<Section> sections, std::string name = "robot");
+  // Throws ModelError when the sections do not describe a valid robot (validateSection).
+  explicit Robot(std::vector<Section> sections, std::string name = "robot",
+                 RotationConvention rotation = RotationConvention::webster_jones);
 
   const std::string& name() const { return name_; }
+  RotationConvention rotation() const { return rotation_; }
   const std::vector<Section>& sections() const { return sections_; }
   const Section& section(int k) const { return sections_[static_cast<std::size_t>(k)]; }
   int numSections() const { return static_cast<int>(sections_.size()); }
@@ -59,6 +75,7 @@ class Robot {
 
  private:
   std::string name_;
+  RotationConvention rotation_ = RotationConvention::webster_jones;
   std::vector<Section> sections_;
   std::vector<int> theta_index_, phi_index_, quarter_turns_;
   std::vector<double> cos_phi_, sin_phi_;

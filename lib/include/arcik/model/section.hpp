@@ -19,4 +19,14 @@ struct Section {
   double radius = 0.0;                // backbone (tube) radius for collision checking, mm (>= 0)
 };
 
+// The rules every section of a Robot obeys (the scene loader applies the same ones):
+//   length finite, in [1e-6, 1e9] mm; radius finite, in [0, 1e9] mm;
+//   phi, theta_min, theta_max (and phi_min, phi_max) finite, within one turn (|a| <= 2 pi,
+//   arcik/limits.hpp: larger values are degrees written as radians); theta_min < theta_max;
+//   phi_free: phi_min < phi_max, and phi stays 0 (the plane is then the variable, phi unused);
+//   not phi_free: phi_min and phi_max stay at their defaults -pi and pi (they would be unused).
+// Throws ModelError(index, field, message) naming the first member that breaks a rule; `index`
+// is the section's 0-based position in the robot (what() reads "sections[index].field: ...").
+void validateSection(const Section& section, int index);
+
 }  // namespace arcik
