@@ -226,7 +226,7 @@ inline void planeOf(const Robot& robot, const Eigen::VectorXd& q, int k, double&
 namespace {
 
 template <bool Paper>
-Eigen::Vector3d tipPositionIn(const Robot& robot, const Eigen::VectorXd& q) {
+ARCIK_INLINE Eigen::Vector3d tipPositionIn(const Robot& robot, const Eigen::VectorXd& q) {
   double vx = 0.0, vy = 0.0, vz = 0.0;
   int k = robot.numSections() - 1;
   // Two sections at a time in one SSE2 vector: their shape values are independent, so the pair
@@ -253,11 +253,17 @@ Eigen::Vector3d tipPositionIn(const Robot& robot, const Eigen::VectorXd& q) {
   return {vx, vy, vz};
 }
 
+// The paper's convention out of line, so the default path compiles as one function as before.
+__attribute__((noinline)) Eigen::Vector3d tipPositionPaper(const Robot& robot, const Eigen::VectorXd& q) {
+  return tipPositionIn<true>(robot, q);
+}
+
 }  // namespace
 
 Eigen::Vector3d tipPosition(const Robot& robot, const Eigen::VectorXd& q) {
   checkQ(robot, q);
-  return robot.rotation() == kPaper ? tipPositionIn<true>(robot, q) : tipPositionIn<false>(robot, q);
+  if (robot.rotation() == kPaper) return tipPositionPaper(robot, q);
+  return tipPositionIn<false>(robot, q);
 }
 
 namespace {
