@@ -10,8 +10,10 @@
 #include "arcik/kinematics/fast_math.hpp"
 #include "arcik/kinematics/forward_kinematics.hpp"
 #include "arcik/model/presets.hpp"
+#include "kinematics/fk_test_util.hpp"
 
 using namespace arcik;
+using fktest::fkWidths;
 
 // The 4-lane kernels are checked here in a baseline build, where GCC notes that passing 32-byte
 // vectors changes the ABI; they never cross a call boundary (always inlined).
@@ -74,14 +76,6 @@ Eigen::MatrixXd sampleConfigurations(const Robot& robot, int n, detail::Rng& rng
         if (rng.uniform() < 0.5) q(robot.thetaIndex(k), i) = special[rng.index(9)];
   }
   return q;
-}
-
-// Every SIMD width of the batched FK this CPU has (2, and 4 with AVX2, 8 with AVX-512F).
-std::vector<int> fkWidths() {
-  std::vector<int> widths;
-  for (int lanes : {2, 4, 8})
-    if (lanes <= detail::fkWidestLanes()) widths.push_back(lanes);
-  return widths;
 }
 
 // tipPositions at `lanes` lanes (0: the default width).

@@ -5,18 +5,14 @@
 #include "arcik/kinematics/forward_kinematics.hpp"
 #include "arcik/model/presets.hpp"
 #include "arcik/ik/rng.hpp"
+#include "kinematics/fk_test_util.hpp"
 #include "support/oracles.hpp"
 
 using namespace arcik;
+using fktest::randomConfig;
 using Catch::Matchers::WithinAbs;
 
 namespace {
-
-Eigen::VectorXd randomConfig(const Robot& robot, detail::Rng& rng) {
-  Eigen::VectorXd q(robot.numVariables());
-  for (int i = 0; i < q.size(); ++i) q[i] = rng.uniform(robot.lowerBounds()[i], robot.upperBounds()[i]);
-  return q;
-}
 
 Robot mixedRobot() {
   // Unequal lengths, a free bending plane and an oblique fixed one.
@@ -177,19 +173,7 @@ TEST_CASE("theta = 0 and tiny theta are exact and smooth", "[fk]") {
 
 TEST_CASE("analytic Jacobian matches finite differences", "[fk]") {
   detail::Rng rng(5);
-  for (const Robot& r : {dcmSCdcr(), mixedRobot()}) {
-    for (int trial = 0; trial < 30; ++trial) {
-      Eigen::VectorXd q = randomConfig(r, rng);
-      if (trial == 0) q.setZero();
-      if (trial == 1) q.setConstant(2e-4);
-      const Eigen::MatrixXd fd = testing::finiteDifferences([&](const Eigen::VectorXd& x) { return tipPosition(r, x); }, q);
-      Matrix3X j;
-      Eigen::Vector3d tip;
-      positionJacobian(r, q, j, &tip);
-      CHECK((j - fd).norm() < 1e-6 * (1.0 + fd.norm()));
-      CHECK((tip - tipPosition(r, q)).norm() < 1e-12);
-    }
-  }
+  for (const Robot& r : {dcmSCdcr(), mixedRobot()}) fktest::checkJacobianAgainstFiniteDifferences(r, rng, 30);
 }
 
 TEST_CASE("invalid robots and configurations throw ModelError", "[fk][model]") {

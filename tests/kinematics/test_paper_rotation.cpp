@@ -10,9 +10,12 @@
 #include "arcik/kinematics/capsule_chain.hpp"
 #include "arcik/kinematics/forward_kinematics.hpp"
 #include "arcik/model/presets.hpp"
+#include "kinematics/fk_test_util.hpp"
 #include "support/oracles.hpp"
 
 using namespace arcik;
+using fktest::fkWidths;
+using fktest::randomConfig;
 
 namespace {
 
@@ -37,12 +40,6 @@ Robot paperMixed() {
   return Robot(s, "paper_mixed", kPaper);
 }
 
-Eigen::VectorXd randomConfig(const Robot& robot, detail::Rng& rng) {
-  Eigen::VectorXd q(robot.numVariables());
-  for (int i = 0; i < q.size(); ++i) q[i] = rng.uniform(robot.lowerBounds()[i], robot.upperBounds()[i]);
-  return q;
-}
-
 // The paper's Eq. 12-14 written out with Eigen's angle-axis: shares no code with the FK.
 Eigen::Isometry3d literalPaperChain(const Robot& robot, const Eigen::VectorXd& q) {
   Eigen::Isometry3d x = Eigen::Isometry3d::Identity();
@@ -56,13 +53,6 @@ Eigen::Isometry3d literalPaperChain(const Robot& robot, const Eigen::VectorXd& q
     x = x * step;
   }
   return x;
-}
-
-std::vector<int> fkWidths() {
-  std::vector<int> widths;
-  for (int lanes : {2, 4, 8})
-    if (lanes <= detail::fkWidestLanes()) widths.push_back(lanes);
-  return widths;
 }
 
 }  // namespace
@@ -147,20 +137,7 @@ TEST_CASE("paper rotation: every FK path agrees with the literal Eq. 12-14", "[f
 
 TEST_CASE("paper rotation: analytic Jacobian matches finite differences", "[fk][paper]") {
   detail::Rng rng(23);
-  for (const Robot& r : {paperDcm(), paperMixed()}) {
-    for (int trial = 0; trial < 30; ++trial) {
-      Eigen::VectorXd q = randomConfig(r, rng);
-      if (trial == 0) q.setZero();
-      if (trial == 1) q.setConstant(2e-4);
-      const Eigen::MatrixXd fd =
-          testing::finiteDifferences([&](const Eigen::VectorXd& x) { return tipPosition(r, x); }, q);
-      Matrix3X j;
-      Eigen::Vector3d tip;
-      positionJacobian(r, q, j, &tip);
-      CHECK((j - fd).norm() < 1e-6 * (1.0 + fd.norm()));
-      CHECK(tip == tipPosition(r, q));
-    }
-  }
+  for (const Robot& r : {paperDcm(), paperMixed()}) fktest::checkJacobianAgainstFiniteDifferences(r, rng, 30);
 }
 
 TEST_CASE("paper rotation: batched FK equals the scalar FK bit for bit at every width", "[fk][paper][batch]") {
