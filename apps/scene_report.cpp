@@ -178,7 +178,10 @@ nlohmann::json resultHead(const SceneReport& rep) {
   for (const Section& s : robot.sections())
     sections.push_back({{"length", s.length}, {"phi", s.phi}, {"theta_min", s.theta_min}, {"theta_max", s.theta_max},
                         {"phi_free", s.phi_free}, {"radius", s.radius}});
-  j["robot"] = {{"name", robot.name()}, {"variables", robot.variableNames()}, {"sections", sections}};
+  j["robot"] = {{"name", robot.name()},
+                {"rotation", rotationConventionName(robot.rotation())},
+                {"variables", robot.variableNames()},
+                {"sections", sections}};
   j.update(sceneGeometryJson(scene));
 
   auto scratch = rep.setup->checker->makeScratch();
