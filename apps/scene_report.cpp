@@ -220,7 +220,7 @@ nlohmann::json resultHead(const SceneReport& rep) {
   for (const Section& s : robot.sections())
     sections.push_back({{"length", s.length}, {"phi", s.phi}, {"theta_min", s.theta_min}, {"theta_max", s.theta_max},
                         {"phi_free", s.phi_free}, {"phi_min", s.phi_min}, {"phi_max", s.phi_max}, {"radius", s.radius}});
-  j["robot"] = {{"name", robot.name()}, {"sections", sections}};
+  j["robot"] = {{"name", robot.name()}, {"rotation", rotationConventionName(robot.rotation())}, {"sections", sections}};
   j.update(sceneGeometryJson(scene));
   j["planning"] = scene.planning.enabled ? planningJson(scene.planning, rep.motion != nullptr) : nlohmann::json(nullptr);
   if (rep.motion && !scene.planning.waypoints.empty())  // as plan_scene runs the chain

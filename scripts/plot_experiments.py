@@ -7,7 +7,7 @@ Reads the records that paper_experiments writes and draws:
   DIR/fig3_line_time.png      Fig. 3: execution time along the line, one curve per solver
   DIR/fig4_line_error.png     Fig. 4: position error along the line, log scale
 
-The boxes use the same statistics as the tables (arcik/analysis/statistics.hpp): quartiles by
+The boxes use the same statistics as the tables (apps/analysis/statistics.hpp): quartiles by
 MATLAB's prctile (sorted x_i at percent 100 (i - 0.5) / n, linear in between, clamped outside),
 whiskers to the most extreme values within 1.5 IQR of the box, the rest drawn as outliers.
 matplotlib's own boxplot would use numpy's percentile definition and disagree with Table 2.

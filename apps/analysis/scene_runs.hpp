@@ -4,7 +4,7 @@
 // and no printing here. Part of the programs (apps/analysis), not of the installed library; the
 // setup it runs on (SceneSetup) is the library's: arcik/io/scene_setup.hpp.
 //
-// Seeds: run 0 uses the base seed itself and run i > 0 a splitmix64 hash of (base, i), so a
+// Seeds: run 0 uses the base seed itself and run i > 0 deriveSeed(base, 0, i) (arcik/seed.hpp), so a
 // single run (`plan_scene --seed S`) is reproducible from its recorded seed alone:
 // `--seed <seed of run i> --runs 1` repeats run i exactly.
 

@@ -10,8 +10,10 @@
 #include "arcik/kinematics/fast_math.hpp"
 #include "arcik/kinematics/forward_kinematics.hpp"
 #include "arcik/model/presets.hpp"
+#include "kinematics/fk_test_util.hpp"
 
 using namespace arcik;
+using fktest::fkWidths;
 
 // The 4-lane kernels are checked here in a baseline build, where GCC notes that passing 32-byte
 // vectors changes the ABI; they never cross a call boundary (always inlined).
@@ -74,14 +76,6 @@ Eigen::MatrixXd sampleConfigurations(const Robot& robot, int n, detail::Rng& rng
         if (rng.uniform() < 0.5) q(robot.thetaIndex(k), i) = special[rng.index(9)];
   }
   return q;
-}
-
-// Every SIMD width of the batched FK this CPU has (2, and 4 with AVX2, 8 with AVX-512F).
-std::vector<int> fkWidths() {
-  std::vector<int> widths;
-  for (int lanes : {2, 4, 8})
-    if (lanes <= detail::fkWidestLanes()) widths.push_back(lanes);
-  return widths;
 }
 
 // tipPositions at `lanes` lanes (0: the default width).
@@ -290,8 +284,8 @@ TEST_CASE("shape values within a few ulp of libm on both paths", "[fk][math]") {
   // quarter-angle polynomials, beyond that the reduced sin/cos and the general form.
   std::vector<Section> s(1);
   s[0].length = 1.0;
-  s[0].theta_min = -7.0;
-  s[0].theta_max = 7.0;
+  s[0].theta_min = -2.0 * kPi;  // the robot's bounds (one turn); the FK is evaluated beyond them
+  s[0].theta_max = 2.0 * kPi;
   const Robot one(s, "one");
   double worst = 0.0;
   const int n = 200001;
@@ -321,10 +315,11 @@ TEST_CASE("bending planes at quarter turns and thetas beyond pi", "[fk][batch]")
   for (int k = 0; k < 6; ++k) {
     s[static_cast<std::size_t>(k)].length = 30.0 + 10.0 * k;
     s[static_cast<std::size_t>(k)].phi = phis[k];
-    s[static_cast<std::size_t>(k)].theta_min = -6.5;
-    s[static_cast<std::size_t>(k)].theta_max = 6.5;
+    s[static_cast<std::size_t>(k)].theta_min = -2.0 * kPi;
+    s[static_cast<std::size_t>(k)].theta_max = 2.0 * kPi;
   }
-  s[1].phi_free = true;  // a free plane is never a quarter turn
+  s[1].phi_free = true;  // a free plane is never a quarter turn (its fixed phi must then stay 0)
+  s[1].phi = 0.0;
   const Robot robot(s, "quarters");
   for (int k = 0; k < 6; ++k) {
     const int expected = k == 1 ? -1 : turns[k];

@@ -19,6 +19,7 @@
 #include "arcik/planning/space_information.hpp"
 #include "arcik/planning/state_space.hpp"
 #include "arcik/planning/validity_checker.hpp"
+#include "arcik/seed.hpp"
 
 namespace arcik {
 namespace ob = ompl::base;
