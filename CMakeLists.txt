@@ -47,6 +47,7 @@ add_library(arcik::arcik ALIAS arcik)
 target_include_directories(arcik PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/lib/include>
   $<INSTALL_INTERFACE:include>)
+target_include_directories(arcik PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/lib/src)  # internal headers (kernels)
 # OMPL 1.5 ships no imported target: its planning types are part of arcik's public API. Its
 # OMPL_LIBRARIES also names Boost and ODE development libraries that libompl.so already links
 # itself; linking libompl alone spares users those -dev packages.
@@ -65,9 +66,9 @@ target_compile_options(arcik PRIVATE -Wall -Wextra -Wpedantic)
 # Jacobian and the frames in this file, are not affected.)
 set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/lib/src/kinematics/forward_kinematics.cpp
                             PROPERTIES COMPILE_OPTIONS "-fno-trapping-math;-ffp-contract=off")
-# The GA's operators run on lanes (ga.cpp); GCC turns their per-lane sqrt into one vector
-# instruction only when sqrt need not set errno. arcik never reads errno.
-set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/lib/src/ik/solvers/ga.cpp
+# The GA's operators run on lanes (kernels/ga_breed.cpp); GCC turns their per-lane sqrt into one
+# vector instruction only when sqrt need not set errno. arcik never reads errno.
+set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/lib/src/ik/kernels/ga_breed.cpp
                             PROPERTIES COMPILE_OPTIONS "-fno-math-errno;-fno-trapping-math")
 if(ARCIK_NATIVE)
   target_compile_options(arcik PUBLIC -march=native)

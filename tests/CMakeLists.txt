@@ -7,6 +7,7 @@ list(FILTER ARCIK_TEST_SOURCES EXCLUDE REGEX "/o0/")  # a program of its own, be
 add_executable(arcik_tests ${ARCIK_TEST_SOURCES})
 target_link_libraries(arcik_tests PRIVATE arcik::arcik Catch2::Catch2)
 target_include_directories(arcik_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(arcik_tests PRIVATE ${PROJECT_SOURCE_DIR}/lib/src)  # internal headers (kernels)
 target_compile_definitions(arcik_tests PRIVATE
   ARCIK_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   ARCIK_BINARY_DIR="${PROJECT_BINARY_DIR}")
@@ -17,7 +18,8 @@ catch_discover_tests(arcik_tests PROPERTIES TIMEOUT 300)
 # precedence over the static library's.
 if(NOT BUILD_SHARED_LIBS)
   add_executable(arcik_simd_o0 o0/simd_clones.cpp ${PROJECT_SOURCE_DIR}/lib/src/kinematics/forward_kinematics.cpp
-                               ${PROJECT_SOURCE_DIR}/lib/src/ik/solvers/ga.cpp)
+                               ${PROJECT_SOURCE_DIR}/lib/src/ik/kernels/ga_breed.cpp)
+  target_include_directories(arcik_simd_o0 PRIVATE ${PROJECT_SOURCE_DIR}/lib/src)
   target_compile_options(arcik_simd_o0 PRIVATE -O0 -fno-trapping-math -fno-math-errno -ffp-contract=off)
   target_link_libraries(arcik_simd_o0 PRIVATE arcik::arcik)
   add_test(NAME simd_clones_at_O0 COMMAND arcik_simd_o0)

@@ -15,6 +15,7 @@
 #include "arcik/errors.hpp"
 #include "arcik/ik/solvers/bat.hpp"
 #include "arcik/ik/solvers/ga.hpp"
+#include "ik/kernels/ga_breed.hpp"
 #include "arcik/model/presets.hpp"
 
 using namespace arcik;

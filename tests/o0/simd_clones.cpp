@@ -8,6 +8,7 @@
 
 #include "arcik/ik/rng.hpp"
 #include "arcik/ik/solvers/ga.hpp"
+#include "ik/kernels/ga_breed.hpp"
 #include "arcik/kinematics/forward_kinematics.hpp"
 #include "arcik/model/presets.hpp"
 

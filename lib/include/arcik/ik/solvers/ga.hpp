@@ -59,24 +59,4 @@ class GaSolver final : public Solver {
   GaParams params_;
 };
 
-namespace detail {
-
-// The GA's bounded operators on one variable, exposed for tests (the solver runs the same code
-// on lanes): SBX children c1 <= c2 of parents y1 < y2 (y2 - y1 > 0) in [lb, ub] for the uniform
-// u, and the polynomial mutation of y in [lb, ub] (lb < ub) for the uniform u.
-void sbxVariable(double y1, double y2, double lb, double ub, double eta_c, double u, double& c1, double& c2);
-double polynomialMutation(double y, double lb, double ub, double eta_m, double u);
-
-// The solver's breeding kernel, exposed for tests: for each pair k (column k of every matrix,
-// dim x pairs), SBX of parents1.col(k) and parents2.col(k) on the variables where `crossed` is
-// nonzero, the children swapped where `coin` is nonzero, then each child's variable mutated
-// where its draw v1 / v2 is below p_m. `lanes` is the vector width (1, 2, or 4 on CPUs with
-// AVX2); every width gives the same children bit for bit. The solver uses gaWidestLanes().
-void gaBreed(const GaParams& params, const Eigen::VectorXd& lb, const Eigen::VectorXd& ub,
-             const Eigen::MatrixXd& parents1, const Eigen::MatrixXd& parents2, const Eigen::MatrixXd& sbx_u,
-             const Eigen::MatrixXd& crossed, const Eigen::MatrixXd& coin, const Eigen::MatrixXd& v1,
-             const Eigen::MatrixXd& v2, Eigen::MatrixXd& children1, Eigen::MatrixXd& children2, int lanes);
-int gaWidestLanes();
-
-}  // namespace detail
 }  // namespace arcik
