@@ -1,6 +1,8 @@
 #include <catch2/catch.hpp>
+#include <memory>
 
 #include "arcik/errors.hpp"
+#include "arcik/ik/closeness_term.hpp"
 #include "arcik/ik/solvers/levenberg_marquardt.hpp"
 #include "arcik/ik/solvers/pso_lm.hpp"
 #include "arcik/ik/rng.hpp"
@@ -75,4 +77,79 @@ TEST_CASE("LM polishes to machine precision from a nearby start", "[solver][lm]"
   CHECK(r.converged());
   CHECK(r.error_mm < 1e-10);
   CHECK(r.evaluations < 20);  // quadratic convergence: a handful of Jacobians
+}
+
+// ------------------------------------------------------------------ budget semantics (LM, pso_lm)
+
+namespace {
+const Eigen::Vector3d kPaperTarget(60, 60, 270);  // Djedili et al., section 4
+}  // namespace
+
+TEST_CASE("lm and pso_lm with stop_at_tolerance=false spend the whole budget", "[solver][lm][pso_lm]") {
+  const IkProblem problem(dcmSCdcr(), kPaperTarget);
+  const LmSolver lm;
+  const PsoLmSolver hybrid;
+  for (const Solver* solver : {static_cast<const Solver*>(&lm), static_cast<const Solver*>(&hybrid)}) {
+    INFO(solver->name());
+    SolveOptions o;
+    o.seed = 3;
+    // The iterations: every one is run, converged or not.
+    const SolveResult full = solver->solve(problem, o);
+    CHECK(full.converged());
+    CHECK(full.iterations == o.iterations);
+    CHECK(full.history.size() == static_cast<std::size_t>(o.iterations) + 1);
+    // stop_at_tolerance ends the same search at its first converged evaluation.
+    o.stop_at_tolerance = true;
+    const SolveResult early = solver->solve(problem, o);
+    CHECK(early.converged());
+    CHECK(early.iterations < o.iterations);
+    CHECK(early.evaluations < full.evaluations);
+    // An evaluation cap: reached exactly.
+    o.stop_at_tolerance = false;
+    o.iterations = 1000000;
+    o.max_evaluations = 3000;
+    const SolveResult capped = solver->solve(problem, o);
+    CHECK(capped.converged());
+    CHECK(capped.evaluations == o.max_evaluations);
+    // A time limit: run until it.
+    o.max_evaluations = 0;
+    o.time_limit_ms = 30.0;
+    const SolveResult timed = solver->solve(problem, o);
+    CHECK(timed.converged());
+    CHECK(timed.time_ms >= 30.0);
+    CHECK(timed.iterations > 1);
+  }
+}
+
+// Hand counts: with LmParams::max_iterations = 1 a local run is the Jacobian at its start and one
+// trial step (each of the 3 sampled starts is far from a minimum, so the step is never below
+// min_step): 2 residual evaluations, the analytic position Jacobian counted with its residual.
+// With a term of the variables, each Jacobian adds one residual per forward-difference column.
+TEST_CASE("lm and pso_lm evaluations equal a hand count", "[solver][lm][pso_lm]") {
+  const Robot robot = dcmSCdcr();
+  const int n = robot.numVariables();
+  IkProblem plain(robot, kPaperTarget);
+  IkProblem with_term(robot, kPaperTarget);
+  with_term.addTerm(std::make_shared<ClosenessTerm>(Eigen::VectorXd::Zero(n), 1e-3));
+  LmParams one_step;
+  one_step.max_iterations = 1;
+  SolveOptions o;
+  o.seed = 11;
+  o.iterations = 3;
+  o.population = 7;
+  o.tolerance_mm = 1e-12;  // not reached in one step: no early end in either mode
+  // lm: the start (1), then per iteration the run's Jacobian and its trial (2 each).
+  CHECK(LmSolver(one_step).solve(plain, o).evaluations == 1 + 3 * 2);
+  CHECK(LmSolver(one_step).solve(with_term, o).evaluations == 1 + 3 * 2 * (1 + n));
+  // pso_lm, polishing after every swarm iteration: the swarm's initialisation (population), the
+  // first polish (2), then per iteration a swarm step (population) and a polish (2).
+  PsoLmParams hp;
+  hp.lm = one_step;
+  hp.polish_every = 1;
+  CHECK(PsoLmSolver(hp).solve(plain, o).evaluations == 7 + 2 + 3 * (7 + 2));
+  CHECK(PsoLmSolver(hp).solve(with_term, o).evaluations == 7 + 2 * (1 + n) + 3 * (7 + 2 * (1 + n)));
+  // The same counts with stop_at_tolerance (the tolerance is not reached).
+  o.stop_at_tolerance = true;
+  CHECK(LmSolver(one_step).solve(plain, o).evaluations == 1 + 3 * 2);
+  CHECK(PsoLmSolver(hp).solve(plain, o).evaluations == 7 + 2 + 3 * (7 + 2));
 }

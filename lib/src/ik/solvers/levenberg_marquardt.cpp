@@ -28,7 +28,9 @@ void LmSolver::search(detail::Search& s) const {
     s.randomPoint(q);
   s.evaluate(q);
   bool first = true;
-  while (!s.converged() && s.nextIteration()) {
+  // With stop_at_tolerance the search stops once converged (nextIteration() is then false);
+  // without, every iteration spends its restart, as the population-based solvers spend theirs.
+  while (s.nextIteration()) {
     if (!first) s.randomPoint(q);
     first = false;
     lm.run(q);
@@ -88,7 +90,8 @@ double LevenbergMarquardt::run(Eigen::VectorXd& q) {
   if (!s_.residualsAndJacobian(q, r_, jac_)) return std::numeric_limits<double>::infinity();
   double cost = 0.5 * r_.squaredNorm();
   double lambda = -1.0;
-  for (int it = 0; it < p_.max_iterations && !s_.converged(); ++it) {
+  const bool stop_at_tolerance = s_.options().stop_at_tolerance;
+  for (int it = 0; it < p_.max_iterations && !(stop_at_tolerance && s_.converged()); ++it) {
     // Gauss-Newton model: minimise |r + J d|^2 + lambda |d|^2.
     g_.noalias() = jac_.transpose() * r_;
     // Variables on a bound whose descent direction points outwards are frozen for this step.

@@ -20,7 +20,8 @@ void PsoLmSolver::search(detail::Search& s) const {
   swarm.inject(q, lm.run(q));
   double polished = swarm.globalBestObjective();
   int since_polish = 0;
-  while (!s.converged() && s.nextIteration()) {
+  // Until the budget is spent, or (stop_at_tolerance) until converged.
+  while (s.nextIteration()) {
     swarm.step();
     if (++since_polish < params_.polish_every) continue;
     since_polish = 0;
