@@ -9,6 +9,10 @@
 // kernel equals its plain form bit for bit" holds them to.
 
 #include <Eigen/Core>
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numeric>
 #include <vector>
 
 namespace arcik::detail {
@@ -17,10 +21,23 @@ namespace arcik::detail {
 class AcoArchive {
  public:
   // d variables, k solutions, m ants (k >= 2, m >= 1).
-  AcoArchive(int d, int k, int m);
+  AcoArchive(int d, int k, int m)
+      : d_(d), k_(k), m_(m), x_(d, k + m), sorted_(d, k + m), f_(k + m), fsorted_(k + m),
+        order_(static_cast<std::size_t>(k + m)), sigma_(d, k), stamp_(static_cast<std::size_t>(k), -1) {}
 
   // The initial archive: the k columns of x with objectives f, sorted.
-  void initialise(const Eigen::MatrixXd& x, const Eigen::VectorXd& f);
+  void initialise(const Eigen::MatrixXd& x, const Eigen::VectorXd& f) {
+    x_.leftCols(k_) = x;
+    f_.head(k_) = f;
+    for (int i = 0; i < k_; ++i)
+      if (std::isnan(f_[i])) f_[i] = std::numeric_limits<double>::infinity();
+    std::iota(order_.begin(), order_.begin() + k_, 0);
+    std::sort(order_.begin(), order_.begin() + k_, [this](int a, int b) { return before(a, b); });
+    for (int r = 0; r < k_; ++r) keep(r, order_[static_cast<std::size_t>(r)]);
+    x_.leftCols(k_) = sorted_.leftCols(k_);
+    f_.head(k_) = fsorted_.head(k_);
+    ++state_;
+  }
 
   int size() const { return k_; }
   int ants() const { return m_; }
@@ -36,13 +53,60 @@ class AcoArchive {
   // Archive update: the best k of the k solutions and the m ants, ranked by objective, ties by
   // position (the solutions before the ants, each in their order: a stable sort). A NaN
   // objective (from a faulty term) ranks as +infinity.
-  void keepBest();
+  // Columns 0..k-1 are in rank order already, so only the m ants are ranked (by counting: the
+  // order is strict and total, so the counts are a permutation) and the two runs merged. Every
+  // comparison is a count or a select, not a branch: the objectives are random, and the
+  // branches of an insertion sort and a merge go either way about half the time. Inline, into
+  // the solver's loop.
+  void keepBest() {
+    const int k = k_, n = k_ + m_;
+    double* const f = f_.data();
+    int* const order = order_.data();
+    for (int i = k; i < n; ++i)
+      if (std::isnan(f[i])) f[i] = std::numeric_limits<double>::infinity();
+    auto before = [f](int a, int b) { return (f[a] < f[b]) | ((f[a] == f[b]) & (a < b)); };
+    for (int i = k; i < n; ++i) {
+      int rank = 0;
+      for (int j = k; j < n; ++j) rank += before(j, i);
+      order[k + rank] = i;
+    }
+    int old = 0, fresh = k;
+    for (int r = 0; r < k; ++r) {
+      // Both candidates read within range; the select picks the one the merge takes.
+      const int new_ant = order[std::min(fresh, n - 1)];
+      const bool take_old = (fresh == n) | ((old < k) & before(std::min(old, k - 1), new_ant));
+      const int from = take_old ? old : new_ant;
+      sorted_.col(r) = x_.col(from);
+      fsorted_[r] = f[from];
+      old += take_old;
+      fresh += !take_old;
+    }
+    // The ranked k become the archive; the rest of the swapped-in columns are the next ants'.
+    x_.swap(sorted_);
+    f_.swap(fsorted_);
+    ++state_;
+  }
   void keepBestReference();
 
   // sigma_l^i = xi sum_e |s_e^i - s_l^i| / (k - 1) for every variable i of guide l (rank 0 = best):
   // the standard deviations of guide l's Gaussians. Computed at the first call after each update.
-  const double* spread(int l, double xi);
-  void spreadReference(int l, double xi, double* sigma) const;
+  // (For one xi per archive: the cache is kept by guide, not by xi.)
+  const double* spread(int l, double xi) {
+    double* sigma = sigma_.data() + static_cast<std::ptrdiff_t>(l) * d_;
+    if (stamp_[static_cast<std::size_t>(l)] != state_) {
+      stamp_[static_cast<std::size_t>(l)] = state_;
+      spreadReference(l, xi, sigma);
+    }
+    return sigma;
+  }
+  void spreadReference(int l, double xi, double* sigma) const {
+    for (int i = 0; i < d_; ++i) {
+      const double mu = x_(i, l);
+      double sum = 0.0;
+      for (int e = 0; e < k_; ++e) sum += std::abs(x_(i, e) - mu);
+      sigma[i] = xi * sum / (k_ - 1);
+    }
+  }
 
  private:
   bool before(int a, int b) const { return (f_[a] < f_[b]) | ((f_[a] == f_[b]) & (a < b)); }

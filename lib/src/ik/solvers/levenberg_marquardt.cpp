@@ -28,9 +28,10 @@ void LmSolver::search(detail::Search& s) const {
     s.randomPoint(q);
   s.evaluate(q);
   bool first = true;
-  // With stop_at_tolerance the search stops once converged (nextIteration() is then false);
-  // without, every iteration spends its restart, as the population-based solvers spend theirs.
-  while (s.nextIteration()) {
+  // Without stop_at_tolerance every iteration spends its restart, as the population-based
+  // solvers spend theirs; with it the search stops once converged.
+  const bool stop_at_tolerance = s.options().stop_at_tolerance;
+  while (!(stop_at_tolerance && s.converged()) && s.nextIteration()) {
     if (!first) s.randomPoint(q);
     first = false;
     lm.run(q);

@@ -20,8 +20,10 @@ void PsoLmSolver::search(detail::Search& s) const {
   swarm.inject(q, lm.run(q));
   double polished = swarm.globalBestObjective();
   int since_polish = 0;
-  // Until the budget is spent, or (stop_at_tolerance) until converged.
-  while (s.nextIteration()) {
+  // Until the budget is spent, or with stop_at_tolerance until converged (the search then stops
+  // by itself; the check spares it the iteration's bookkeeping).
+  const bool stop_at_tolerance = s.options().stop_at_tolerance;
+  while (!(stop_at_tolerance && s.converged()) && s.nextIteration()) {
     swarm.step();
     if (++since_polish < params_.polish_every) continue;
     since_polish = 0;

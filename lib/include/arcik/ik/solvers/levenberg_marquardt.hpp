@@ -26,7 +26,10 @@ struct LmParams {
 
 // Multi-start LM: initialisation evaluates one start (the initial guess when given, else uniform
 // random); iteration 1 refines it, every later iteration refines a fresh uniform random start.
-// Stops as soon as the result converges. SolveOptions::population is not used.
+// Spends the whole budget like the population-based solvers; with SolveOptions::
+// stop_at_tolerance it stops at the first evaluation within tolerance. Evaluations count
+// residual vectors: 1 per point with its analytic position Jacobian, plus 1 per forward-
+// difference column of extra terms (docs/solvers.md). SolveOptions::population is not used.
 // Thread safety: immutable after construction; const members may be called from any number of threads.
 class LmSolver final : public Solver {
  public:
@@ -49,7 +52,7 @@ class LevenbergMarquardt {
  public:
   LevenbergMarquardt(Search& s, const LmParams& params);
   // Refines q (within bounds) in place; returns its objective (+inf if the budget ran out first).
-  // Stops early once the search has converged.
+  // With stop_at_tolerance, stops once the search has converged.
   double run(Eigen::VectorXd& q);
 
  private:

@@ -3,7 +3,8 @@
 // After initialisation and then every `polish_every` swarm iterations, LM refines the swarm's
 // best (or, when that has not moved since the last polish, the personal best of a random
 // particle: a restart from another basin); the polished point is handed back to the swarm.
-// Stops as soon as the result converges.
+// Spends the whole budget; with SolveOptions::stop_at_tolerance it stops at the first
+// evaluation within tolerance.
 
 #include "arcik/ik/solvers/levenberg_marquardt.hpp"
 #include "arcik/ik/solvers/pso.hpp"
