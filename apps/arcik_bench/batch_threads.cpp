@@ -30,6 +30,7 @@ void runBatchThreads(Context& ctx) {
   const auto solver = makeSolver("pso_lm");
   SolveOptions o;
   o.tolerance_mm = 1e-6;
+  o.stop_at_tolerance = true;  // time to a solution
   o.seed = ctx.seed;
   std::vector<double> t1, t2, c1, c2;
   bool identical = true;

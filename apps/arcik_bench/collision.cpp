@@ -79,6 +79,7 @@ void runCollision(Context& ctx) {
   const IkProblem problem(robot, tipPosition(robot, q_ref));
   SolveOptions o;
   o.iterations = 200;
+  o.stop_at_tolerance = true;  // time to a collision-free solution
   const int runs = ctx.smoke ? 5 : 200;
   Table w({"spheres", "collision-free within 0.01 mm", "median time", "p90 time", "ratio to 2 spheres (median)"});
   double base = 0.0, worst_ratio = 0.0;

@@ -31,6 +31,7 @@ void runRandomTargets(Context& ctx) {
   const auto solver = makeSolver("pso_lm");
   SolveOptions o;
   o.tolerance_mm = 1e-6;
+  o.stop_at_tolerance = true;  // time to a solution
   std::vector<double> times, errors, evals;
   int ok = 0;
   for (int i = 0; i < n; ++i) {

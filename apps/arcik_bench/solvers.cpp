@@ -39,6 +39,7 @@ void runSolvers(Context& ctx) {
     for (std::size_t i = 0; i < names.size(); ++i) {
       SolveOptions o;
       o.seed = static_cast<std::uint64_t>(run);
+      o.stop_at_tolerance = names[i] == "lm" || names[i] == "pso_lm";  // the local methods: time to tolerance
       const double t0 = nowNs();
       const SolveResult r = solvers[i]->solve(problem, o);
       times[i].push_back(nowNs() - t0);
