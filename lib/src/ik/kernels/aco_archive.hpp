@@ -2,7 +2,7 @@
 // ACO_R's solution archive (internal: not installed). Socha & Dorigo 2008, Sec. 3: k solutions
 // s_1..s_k sorted by objective (rank 1 the best), and each iteration's m ants, of which the best
 // k of all k + m are kept. What exists only for speed is here: the ants are built in the
-// archive's spare columns (no copy), the update sorts only the m ants and merges them into the
+// archive's spare columns (no copy), the update ranks only the m ants and merges them into the
 // sorted k without branches, and each guide's standard deviations are computed once per archive
 // state, only for the guides in use. keepBestReference() and spreadReference() are the plain
 // forms (a stable sort of all k + m; the sum over the archive) that the test "ACO_R archive
@@ -23,7 +23,7 @@ class AcoArchive {
   // d variables, k solutions, m ants (k >= 2, m >= 1).
   AcoArchive(int d, int k, int m)
       : d_(d), k_(k), m_(m), x_(d, k + m), sorted_(d, k + m), f_(k + m), fsorted_(k + m),
-        order_(static_cast<std::size_t>(k + m)), sigma_(d, k), stamp_(static_cast<std::size_t>(k), -1) {}
+        order_(static_cast<std::size_t>(k + m)), ant_f_(static_cast<std::size_t>(m)), sigma_(d, k), stamp_(static_cast<std::size_t>(k), -1) {}
 
   // The initial archive: the k columns of x with objectives f, sorted.
   void initialise(const Eigen::MatrixXd& x, const Eigen::VectorXd& f) {
@@ -54,30 +54,37 @@ class AcoArchive {
   // position (the solutions before the ants, each in their order: a stable sort). A NaN
   // objective (from a faulty term) ranks as +infinity.
   // Columns 0..k-1 are in rank order already, so only the m ants are ranked (by counting: the
-  // order is strict and total, so the counts are a permutation) and the two runs merged. Every
+  // order is strict and total, so the ranks are a permutation) and the two runs merged. Every
   // comparison is a count or a select, not a branch: the objectives are random, and the
-  // branches of an insertion sort and a merge go either way about half the time. Inline, into
-  // the solver's loop.
+  // branches of an insertion sort and a merge go either way about half the time. The ranked
+  // ants' objectives are laid out in order, so each merge step loads them directly.
+  // Inline, into the solver's loop.
   void keepBest() {
-    const int k = k_, n = k_ + m_;
+    const int k = k_, m = m_, n = k_ + m_;
     double* const f = f_.data();
-    int* const order = order_.data();
     for (int i = k; i < n; ++i)
       if (std::isnan(f[i])) f[i] = std::numeric_limits<double>::infinity();
-    auto before = [f](int a, int b) { return (f[a] < f[b]) | ((f[a] == f[b]) & (a < b)); };
+    // Ant i's rank: the ants ahead of it in position with an objective <= its own and those
+    // behind it with a smaller one (no NaN: sanitised above).
+    int* const ant = order_.data();
+    double* const fant = ant_f_.data();
     for (int i = k; i < n; ++i) {
+      const double fi = f[i];
       int rank = 0;
-      for (int j = k; j < n; ++j) rank += before(j, i);
-      order[k + rank] = i;
+      for (int j = k; j < i; ++j) rank += f[j] <= fi;
+      for (int j = i + 1; j < n; ++j) rank += f[j] < fi;
+      ant[rank] = i;
+      fant[rank] = fi;
     }
-    int old = 0, fresh = k;
+    int old = 0, fresh = 0;
     for (int r = 0; r < k; ++r) {
-      // Both candidates read within range; the select picks the one the merge takes.
-      const int new_ant = order[std::min(fresh, n - 1)];
-      const bool take_old = (fresh == n) | ((old < k) & before(std::min(old, k - 1), new_ant));
-      const int from = take_old ? old : new_ant;
+      // Both candidates read within range; the select picks the one the merge takes. A solution
+      // is ahead of every ant in position, so it goes first on equal objectives.
+      const double f_old = f[std::min(old, k - 1)], f_new = fant[std::min(fresh, m - 1)];
+      const bool take_old = (fresh == m) | ((old < k) & (f_old <= f_new));
+      const int from = take_old ? old : ant[std::min(fresh, m - 1)];
       sorted_.col(r) = x_.col(from);
-      fsorted_[r] = f[from];
+      fsorted_[r] = take_old ? f_old : f_new;
       old += take_old;
       fresh += !take_old;
     }
@@ -120,6 +127,7 @@ class AcoArchive {
   Eigen::MatrixXd x_, sorted_;  // d x (k + m): columns 0..k-1 the sorted archive, then the ants
   Eigen::VectorXd f_, fsorted_;
   std::vector<int> order_;
+  std::vector<double> ant_f_;  // the ranked ants' objectives
   Eigen::MatrixXd sigma_;         // d x k: the spreads of the guides computed in this state
   std::vector<long long> stamp_;  // per guide: the state its spreads were computed in
   long long state_ = 0;           // counts the archive's updates
