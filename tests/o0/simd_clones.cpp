@@ -83,6 +83,9 @@ void checkGa(detail::Rng& rng) {
     tried = w + 1;
   }
   for (int w = 1; w < tried; ++w) check(c1[w] == c1[0] && c2[w] == c2[0], "GA breeding at some width differs");
+  Eigen::MatrixXd r1, r2;  // the kernel's plain loop
+  detail::gaBreed(params, lb, ub, p1, p2, u, crossed, coin, v1, v2, r1, r2, 0);
+  check(r1 == c1[0] && r2 == c2[0], "GA breeding differs from its plain loop");
   check(c1[0].allFinite() && c2[0].allFinite(), "GA children not finite");
   std::printf("simd_clones: GA breeding at %d widths compared\n", tried);
 }
