@@ -138,9 +138,9 @@ set_target_properties(arcik PROPERTIES EXPORT_NAME arcik)
 # Jacobian and the frames in this file, are not affected.)
 set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/lib/src/kinematics/forward_kinematics.cpp
                             PROPERTIES COMPILE_OPTIONS "-fno-trapping-math;-ffp-contract=off")
-# The GA's operators run on lanes (ga.cpp); GCC turns their per-lane sqrt into one vector
-# instruction only when sqrt need not set errno. arcik never reads errno.
-set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/lib/src/ik/solvers/ga.cpp
+# The GA's operators run on lanes (kernels/ga_breed.cpp); GCC turns their per-lane sqrt into one
+# vector instruction only when sqrt need not set errno. arcik never reads errno.
+set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/lib/src/ik/kernels/ga_breed.cpp
                             PROPERTIES COMPILE_OPTIONS "-fno-math-errno;-fno-trapping-math")
 
 # The version the programs print (plan_scene --version): the project version and, when the
