@@ -7,6 +7,7 @@
 
 #include "arcik/errors.hpp"
 #include "arcik/ik/search.hpp"
+#include "arcik/ik/solver_params.hpp"
 
 namespace arcik {
 
@@ -18,9 +19,7 @@ double abcFitness(double f) { return f >= 0.0 ? 1.0 / (1.0 + f) : 1.0 + std::abs
 
 }  // namespace
 
-void AbcParams::validate() const {
-  require(limit >= 0, "AbcParams::limit", "must be >= 0 (0 = food sources * dimension)");
-}
+void AbcParams::validate() const { abcParameters().validate(*this); }
 
 AbcSolver::AbcSolver(AbcParams params) : params_(params) { params_.validate(); }
 

@@ -8,16 +8,11 @@
 
 #include "arcik/errors.hpp"
 #include "arcik/ik/search.hpp"
+#include "arcik/ik/solver_params.hpp"
 
 namespace arcik {
 
-void AcoParams::validate() const {
-  require(archive_size == 0 || archive_size >= 2, "AcoParams::archive_size",
-          "must be 0 (= population) or >= 2 (the spread divides by k - 1)");
-  require(archive_size <= 1000000, "AcoParams::archive_size", "must be <= 1000000");
-  require(std::isfinite(q) && q > 0.0, "AcoParams::q", "must be a finite number > 0");
-  require(std::isfinite(xi) && xi > 0.0, "AcoParams::xi", "must be a finite number > 0");
-}
+void AcoParams::validate() const { acoParameters().validate(*this); }
 
 AcoSolver::AcoSolver(AcoParams params) : params_(params) { params_.validate(); }
 

@@ -6,21 +6,12 @@
 
 #include "arcik/errors.hpp"
 #include "arcik/ik/search.hpp"
+#include "arcik/ik/solver_params.hpp"
 #include "arcik/kinematics/fast_math.hpp"
 
 namespace arcik {
 
-void BatParams::validate() const {
-  require(std::isfinite(f_min) && f_min >= 0.0, "BatParams::f_min", "must be a finite number >= 0");
-  require(std::isfinite(f_max) && f_max > f_min, "BatParams::f_max", "must be finite and > f_min");
-  require(std::isfinite(loudness) && loudness > 0.0 && loudness <= 2.0, "BatParams::loudness", "must be in (0, 2]");
-  require(std::isfinite(pulse_rate) && pulse_rate >= 0.0 && pulse_rate <= 1.0, "BatParams::pulse_rate",
-          "must be in [0, 1]");
-  require(std::isfinite(alpha) && alpha > 0.0 && alpha <= 1.0, "BatParams::alpha", "must be in (0, 1]");
-  require(std::isfinite(gamma) && gamma > 0.0, "BatParams::gamma", "must be a finite number > 0");
-  require(std::isfinite(walk_scale) && walk_scale > 0.0 && walk_scale <= 1.0, "BatParams::walk_scale",
-          "must be in (0, 1] (a fraction of each variable's range)");
-}
+void BatParams::validate() const { batParameters().validate(*this); }
 
 BatSolver::BatSolver(BatParams params) : params_(params) { params_.validate(); }
 

@@ -10,6 +10,7 @@
 
 #include "arcik/errors.hpp"
 #include "arcik/ik/search.hpp"
+#include "arcik/ik/solver_params.hpp"
 #include "arcik/kinematics/fast_math.hpp"
 
 // The 4-lane kernels are always inlined into the AVX2 clone (see fast_math.hpp), so GCC's note
@@ -18,18 +19,7 @@
 
 namespace arcik {
 
-void GaParams::validate() const {
-  require(tournament_size >= 1, "GaParams::tournament_size", "must be >= 1 (1 = no selection pressure)");
-  require(std::isfinite(crossover_probability) && crossover_probability >= 0.0 && crossover_probability <= 1.0,
-          "GaParams::crossover_probability", "must be in [0, 1]");
-  require(std::isfinite(sbx_variable_probability) && sbx_variable_probability >= 0.0 && sbx_variable_probability <= 1.0,
-          "GaParams::sbx_variable_probability", "must be in [0, 1]");
-  require(std::isfinite(eta_c) && eta_c >= 0.0 && eta_c <= 1000.0, "GaParams::eta_c", "must be in [0, 1000]");
-  require(std::isfinite(mutation_probability) && mutation_probability >= 0.0 && mutation_probability <= 1.0,
-          "GaParams::mutation_probability", "must be in [0, 1] (0 = 1/D)");
-  require(std::isfinite(eta_m) && eta_m >= 0.0 && eta_m <= 1000.0, "GaParams::eta_m", "must be in [0, 1000]");
-  require(elite_count >= 0, "GaParams::elite_count", "must be >= 0");
-}
+void GaParams::validate() const { gaParameters().validate(*this); }
 
 GaSolver::GaSolver(GaParams params) : params_(params) { params_.validate(); }
 

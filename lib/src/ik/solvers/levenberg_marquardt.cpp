@@ -6,16 +6,11 @@
 
 #include "arcik/errors.hpp"
 #include "arcik/ik/search.hpp"
+#include "arcik/ik/solver_params.hpp"
 
 namespace arcik {
 
-void LmParams::validate() const {
-  require(max_iterations >= 1 && max_iterations <= 100000, "LmParams::max_iterations", "must be in [1, 100000]");
-  require(std::isfinite(initial_damping) && initial_damping > 0.0, "LmParams::initial_damping", "must be > 0");
-  require(std::isfinite(min_step) && min_step >= 0.0, "LmParams::min_step", "must be >= 0");
-  require(std::isfinite(max_damping) && max_damping > initial_damping, "LmParams::max_damping",
-          "must be finite and > initial_damping");
-}
+void LmParams::validate() const { lmParameters().validate(*this); }
 
 LmSolver::LmSolver(LmParams params) : params_(params) { params_.validate(); }
 

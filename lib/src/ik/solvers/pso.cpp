@@ -6,18 +6,12 @@
 
 #include "arcik/errors.hpp"
 #include "arcik/ik/search.hpp"
+#include "arcik/ik/solver_params.hpp"
 #include "arcik/kinematics/fast_math.hpp"
 
 namespace arcik {
 
-void PsoParams::validate() const {
-  require(std::isfinite(inertia) && inertia >= 0.0 && inertia < 1.0, "PsoParams::inertia", "must be in [0, 1)");
-  require(std::isfinite(cognitive) && cognitive >= 0.0 && cognitive <= 4.0, "PsoParams::cognitive", "must be in [0, 4]");
-  require(std::isfinite(social) && social >= 0.0 && social <= 4.0, "PsoParams::social", "must be in [0, 4]");
-  require(cognitive + social > 0.0, "PsoParams::social", "cognitive + social must be > 0");
-  require(std::isfinite(max_velocity) && max_velocity > 0.0 && max_velocity <= 1.0, "PsoParams::max_velocity",
-          "must be in (0, 1] (a fraction of each variable's range)");
-}
+void PsoParams::validate() const { psoParameters().validate(*this); }
 
 PsoSolver::PsoSolver(PsoParams params) : params_(params) { params_.validate(); }
 

@@ -2,14 +2,11 @@
 
 #include "arcik/errors.hpp"
 #include "arcik/ik/search.hpp"
+#include "arcik/ik/solver_params.hpp"
 
 namespace arcik {
 
-void PsoLmParams::validate() const {
-  pso.validate();
-  lm.validate();
-  require(polish_every >= 1, "PsoLmParams::polish_every", "must be >= 1");
-}
+void PsoLmParams::validate() const { psoLmParameters().validate(*this); }
 
 PsoLmSolver::PsoLmSolver(PsoLmParams params) : params_(params) { params_.validate(); }
 

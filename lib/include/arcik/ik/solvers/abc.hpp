@@ -24,6 +24,10 @@ struct AbcParams {
   // Trials without improvement after which a food source is abandoned. 0 = SN * D (food
   // sources times dimension), Karaboga's recommendation (used by Karaboga & Akay 2009).
   int limit = 0;
+  enum class Update { karaboga, paper };
+  // karaboga: v_ij = x_ij + phi (x_ij - x_kj), one random j, phi in [-1, 1] (Karaboga & Basturk 2007);
+  // paper: Eq. 2 of Djedili et al., x_new = x_old + r (x_old - x_r), every dimension, r in [0, 1].
+  Update update = Update::karaboga;
 
   void validate() const;
 };

@@ -33,6 +33,10 @@ struct BatParams {
   // shrinking as the bats' loudness decays. Smaller steps get stuck in local minima more often,
   // larger ones stall above 0.5 mm (measured on the paper's target, 1000 seeds).
   double walk_scale = 0.01;
+  enum class Frequency { yang, paper };
+  // yang: f = f_min + (f_max - f_min) beta, beta in [0, 1] (Yang 2010, Eq. 2);
+  // paper: Eq. 6 of Djedili et al., f = f_max gamma (f_max - f_min), gamma in [0, 1].
+  Frequency frequency = Frequency::yang;
 
   void validate() const;
 };
