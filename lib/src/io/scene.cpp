@@ -558,7 +558,7 @@ const Keys kGoalKeys = {{"position", kRequired}, {"tolerance", kOptional}};
 const Keys kSolverKeys = {{"name", kOptional},           {"population", kOptional},
                           {"iterations", kOptional},     {"seed", kOptional},
                           {"max_evaluations", kOptional}, {"time_limit_ms", kOptional},
-                          {"stop_at_tolerance", kOptional}};
+                          {"stop_at_tolerance", kOptional}, {"params", kOptional}};
 const Keys kPlanningKeys = {{"planner", kOptional},        {"time_limit", kOptional},
                             {"seed", kOptional},           {"simplify", kOptional},
                             {"motion_tolerance", kOptional}, {"waypoint_spacing", kOptional},
@@ -722,7 +722,8 @@ class SceneReader {
     SolverSpec s;
     SolveOptions& o = s.options;
     // Ranges as in SolveOptions::validate, so that errors point into the file.
-    if (m.has("name")) s.name = p_.choice(m["name"], solverNames(), "solver");
+    if (m.has("name")) s.name = solverInfo(p_.choice(m["name"], solverNamesAndAliases(), "solver")).name;
+    if (m.has("params")) s.params = solverParams(m["params"], s.name);
     if (m.has("population")) o.population = static_cast<int>(p_.integer(m["population"], 2, 1000000));
     if (m.has("iterations"))
       o.iterations = static_cast<int>(p_.integer(m["iterations"], 1, std::numeric_limits<int>::max()));
@@ -732,6 +733,44 @@ class SceneReader {
     if (m.has("time_limit_ms")) o.time_limit_ms = p_.number(m["time_limit_ms"], kTimeMs);
     if (m.has("stop_at_tolerance")) o.stop_at_tolerance = p_.boolean(m["stop_at_tolerance"]);
     return s;
+  }
+
+  // The solver's own parameters, by the names and types of its description (solver_registry.hpp).
+  ParamMap solverParams(const Value& v, const std::string& solver) {
+    const SolverInfo info = solverInfo(solver);
+    std::vector<std::string> names;
+    for (const ParamInfo& p : info.params) names.push_back(p.name);
+    Keys keys;
+    for (const std::string& n : names) keys.push_back({n.c_str(), kOptional});
+    const MapReader m(p_, v, keys, " for solver '" + solver + "'");
+    ParamMap out;
+    std::map<std::string, Value> where;
+    for (const ParamInfo& p : info.params) {
+      if (!m.has(p.name)) continue;
+      const Value pv = m[p.name];
+      ParamValue value(false);
+      switch (p.type) {
+        case ParamType::Int:
+          value = ParamValue(p_.integer(pv, std::numeric_limits<long long>::min(), std::numeric_limits<long long>::max()));
+          break;
+        case ParamType::Double: value = ParamValue(p_.number(pv, kAnyCoordinate)); break;
+        case ParamType::Bool: value = ParamValue(p_.boolean(pv)); break;
+        case ParamType::Enum: value = ParamValue(p_.choice(pv, p.values, ("value of " + p.name).c_str())); break;
+      }
+      const std::string why = p.check(value);
+      if (!why.empty()) p_.fail(pv, why);
+      out.emplace(p.name, value);
+      where.emplace(p.name, pv);
+    }
+    try {
+      makeSolver(solver, out);  // the rules across fields (f_max > f_min, ...)
+    } catch (const ParameterError& e) {
+      const auto it = where.find(e.field());
+      // A rule at a key the file does not give (lm.max_damping for lm.initial_damping): name it.
+      if (it == where.end()) p_.fail(v, e.what());
+      p_.fail(it->second, withoutField(e));
+    }
+    return out;
   }
 
   PlanningSpec planning(const Value& v) {

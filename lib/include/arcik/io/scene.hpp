@@ -17,6 +17,7 @@
 #include "arcik/planning/motion_planner.hpp"
 #include "arcik/collision/obstacle.hpp"
 #include "arcik/errors.hpp"
+#include "arcik/ik/params.hpp"
 #include "arcik/ik/solver.hpp"
 #include "arcik/model/robot.hpp"
 
@@ -61,10 +62,11 @@ struct Goal {
   double tolerance = 0.01;                             // mm (>= 0); also solver.options.tolerance_mm
 };
 
-// Which solver to run, with its common options (the solver's own parameters keep their defaults).
+// Which solver to run, with its own parameters and the common options.
 // Thread safety: a value type; distinct objects may be used concurrently, one object not.
 struct SolverSpec {
-  std::string name = "pso_lm";  // one of solverNames(), lower case; the hybrid when not given
+  std::string name = "pso_lm";  // one of solverNames() (an alias becomes its canonical name); the hybrid when not given
+  ParamMap params;              // `params:`, checked against the solver's description: makeSolver(name, params)
   SolveOptions options;      // population, iterations, seed, budgets; tolerance_mm = goal.tolerance
 };
 
