@@ -7,11 +7,15 @@ target_link_libraries(arcik_app_support PUBLIC arcik::arcik nlohmann_json::nlohm
 target_compile_options(arcik_app_support PRIVATE -Wall -Wextra -Wpedantic)
 target_compile_definitions(arcik_app_support PRIVATE ARCIK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
-# Experiments 1 and 2 of the paper (docs/experiments.md).
-add_executable(paper_experiments paper_experiments.cpp experiment_report.cpp)
-target_link_libraries(paper_experiments PRIVATE arcik_app_support CLI11::CLI11)
-target_compile_options(paper_experiments PRIVATE -Wall -Wextra -Wpedantic)
-target_compile_definitions(paper_experiments PRIVATE
+# Experiments 1 and 2 of the paper (docs/experiments.md). The program's logic is a library
+# function (program_mains.hpp), so that a program registering its own solvers can run it.
+add_library(arcik_paper_experiments STATIC paper_experiments.cpp experiment_report.cpp)
+target_link_libraries(arcik_paper_experiments PUBLIC arcik_app_support PRIVATE CLI11::CLI11)
+target_include_directories(arcik_paper_experiments PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_options(arcik_paper_experiments PRIVATE -Wall -Wextra -Wpedantic)
+add_executable(paper_experiments paper_experiments_main.cpp)
+target_link_libraries(paper_experiments PRIVATE arcik_paper_experiments)
+target_compile_definitions(arcik_paper_experiments PRIVATE
   ARCIK_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   ARCIK_BUILD_TYPE="${CMAKE_BUILD_TYPE}"
   ARCIK_VERSION="${PROJECT_VERSION}")
@@ -22,9 +26,12 @@ target_link_libraries(arcik_scene_report PUBLIC arcik_app_support)
 target_compile_options(arcik_scene_report PRIVATE -Wall -Wextra -Wpedantic)
 target_compile_definitions(arcik_scene_report PRIVATE ARCIK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
-add_executable(plan_scene plan_scene.cpp)
-target_link_libraries(plan_scene PRIVATE arcik_scene_report CLI11::CLI11)
-target_compile_options(plan_scene PRIVATE -Wall -Wextra -Wpedantic)
+add_library(arcik_plan_scene STATIC plan_scene.cpp)
+target_link_libraries(arcik_plan_scene PUBLIC arcik_scene_report PRIVATE CLI11::CLI11)
+target_include_directories(arcik_plan_scene PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_options(arcik_plan_scene PRIVATE -Wall -Wextra -Wpedantic)
+add_executable(plan_scene plan_scene_main.cpp)
+target_link_libraries(plan_scene PRIVATE arcik_plan_scene)
 
 add_executable(confined_experiment confined_experiment.cpp)
 target_link_libraries(confined_experiment PRIVATE arcik_scene_report CLI11::CLI11)

@@ -13,6 +13,7 @@
 #include <filesystem>
 #include <limits>
 #include <thread>
+#include <variant>
 
 #include "app_main.hpp"
 
@@ -43,6 +44,26 @@ std::uint64_t parseUnsigned(const std::string& option, const std::string& text, 
   if (errno == ERANGE || v > max || v < min)
     throw BadInput(option + ": must be in " + range + " (got " + shown(text) + ")");
   return static_cast<std::uint64_t>(v);
+}
+
+nlohmann::json paramsJson(const ParamMap& params) {
+  nlohmann::json j = nlohmann::json::object();
+  for (const auto& [key, value] : params) std::visit([&j, &key = key](const auto& v) { j[key] = v; }, value.value());
+  return j;
+}
+
+ParamMap parseParamOptions(const std::vector<std::string>& texts) {
+  ParamMap out;
+  for (const std::string& t : texts) {
+    const std::size_t eq = t.find('=');
+    const std::string echo = t.substr(0, 64);
+    if (eq == std::string::npos || eq == 0)
+      throw BadInput("--param: expected key=value, e.g. --param limit=50 (got '" + echo + "')");
+    const std::string key = t.substr(0, eq);
+    if (!out.emplace(key, ParamValue(t.substr(eq + 1))).second)
+      throw BadInput("--param " + key.substr(0, 64) + ": given twice");
+  }
+  return out;
 }
 
 int parseInt(const std::string& option, const std::string& text, int min, int max) {

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "arcik/ik/params.hpp"
 #include "arcik/io/atomic_file.hpp"
 #include "arcik/io/scene.hpp"
 #include "interruption.hpp"
@@ -18,6 +19,14 @@ namespace arcik::app {
 // "<option>: ..." naming what was wrong. `-1` is "below min", never wrapped.
 std::uint64_t parseUnsigned(const std::string& option, const std::string& text, std::uint64_t min, std::uint64_t max);
 int parseInt(const std::string& option, const std::string& text, int min, int max);
+
+// `--param key=value` options (repeatable) as a parameter map of text values, read later by the
+// solver's description. Throws BadInput "--param: ..." for a missing '=', an empty key or a key
+// given twice.
+ParamMap parseParamOptions(const std::vector<std::string>& texts);
+
+// Parameter values as a JSON object (numbers, booleans, names).
+nlohmann::json paramsJson(const ParamMap& params);
 
 // The largest --time-limit (seconds, about 31.7 years): above it std::chrono's nanosecond clock
 // would overflow and a "limit" could fire at once; it is refused, not clamped.

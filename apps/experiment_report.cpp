@@ -7,6 +7,9 @@
 #include <fstream>
 #include <sstream>
 
+#include "app_support.hpp"
+#include "arcik/ik/solver_registry.hpp"
+
 namespace arcik {
 
 namespace {
@@ -232,6 +235,12 @@ nlohmann::json resultsJson(const ExperimentOutputs& out) {
                  {"warm_up", plan.warm_up},
                  {"initial_guess", "none (random search, as in the paper)"}};
   j["solvers"] = plan.solvers;
+  nlohmann::json params = nlohmann::json::object();
+  for (const auto& s : plan.solvers) {
+    const auto given = plan.params.find(s);
+    params[s] = app::paramsJson(solverParamValues(s, given != plan.params.end() ? given->second : ParamMap{}));
+  }
+  j["solver_params"] = params;
   if (out.ran1)
     j["experiment1"] = {{"target", {plan.target1.x(), plan.target1.y(), plan.target1.z()}},
                         {"runs", plan.runs},

@@ -11,17 +11,19 @@
 
 #include "app_main.hpp"
 #include "app_support.hpp"
+#include "program_mains.hpp"
 #include <algorithm>
 #include <cctype>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <map>
 #include <iostream>
 #include <set>
 #include <sys/wait.h>
 
 #include "arcik/errors.hpp"
-#include "arcik/ik/solver_factory.hpp"
+#include "arcik/ik/solver_registry.hpp"
 #include "arcik/io/atomic_file.hpp"
 #include "arcik/model/presets.hpp"
 #include "experiment_report.hpp"
@@ -110,7 +112,10 @@ int run(int argc, char** argv) {
       ->capture_default_str();
   app.add_option("--runs-per-point", rpp_text, "experiment 2: solves per point and solver")
       ->capture_default_str();
-  app.add_option("--solvers", solvers, "comma-separated solver names (default: all)")->delimiter(',');
+  app.add_option("--solvers", solvers, "comma-separated solver names or aliases (default: all)")->delimiter(',');
+  std::vector<std::string> param_texts;
+  app.add_option("--param", param_texts,
+                 "solver parameter key=value, repeatable; set for every listed solver that has it (plan_scene --list-solvers)");
   app.add_option("--seed", seed_text, "base seed; every solve's seed derives from it")->capture_default_str();
   app.add_option("--population", population_text, "agents per solver (paper: 20)")->capture_default_str();
   app.add_option("--iterations", iterations_text, "iterations per solve (paper: 80)")->capture_default_str();
@@ -147,21 +152,42 @@ int run(int argc, char** argv) {
   const int iterations = parseInt("--iterations", iterations_text, 1, 2147483647);
   const std::uint64_t seed = arcik::app::parseUnsigned("--seed", seed_text, 0, UINT64_MAX);
   if (out_dir.empty()) throw BadInput("--out-dir: must not be empty");
-  const auto known = arcik::solverNames();
-  if (solvers.empty()) solvers = known;
+  if (solvers.empty()) solvers = arcik::solverNames();
   std::set<std::string> seen;
   for (auto& s : solvers) {
     s = lower(s);
-    if (std::find(known.begin(), known.end(), s) == known.end()) {
-      std::string list_str;
-      for (const auto& k : known) list_str += (list_str.empty() ? "" : ", ") + k;
-      throw BadInput("--solvers: unknown solver '" + s + "' (known: " + list_str + ")");
+    try {
+      s = arcik::solverInfo(s).name;  // an alias becomes the canonical name
+    } catch (const arcik::ParameterError& e) {
+      throw BadInput("--solvers: " + std::string(e.what()).substr(e.field().size() + 2));
     }
     if (!seen.insert(s).second) throw BadInput("--solvers: '" + s + "' is listed twice");
+  }
+  // Each --param goes to every listed solver that has it; one that none has is an error.
+  std::map<std::string, arcik::ParamMap> solver_params;
+  for (const auto& [key, value] : arcik::app::parseParamOptions(param_texts)) {
+    bool used = false;
+    std::vector<std::string> all_names;
+    for (const auto& s : solvers)
+      for (const auto& p : arcik::solverInfo(s).params) {
+        all_names.push_back(p.name);
+        if (p.name == key) solver_params[s].emplace(key, value), used = true;
+      }
+    if (!used)
+      throw BadInput("--param " + key.substr(0, 64) + ": no listed solver has this parameter" +
+                     arcik::detail::paramDidYouMean(key, all_names) + " (plan_scene --list-solvers names them)");
+  }
+  for (const auto& [s, params] : solver_params) {
+    try {
+      arcik::makeSolver(s, params);
+    } catch (const arcik::ParameterError& e) {
+      throw BadInput("--param " + std::string(e.what()) + " (solver " + s + ")");
+    }
   }
 
   arcik::ExperimentPlan plan;
   plan.solvers = solvers;
+  plan.params = solver_params;
   plan.seed = seed;
   plan.population = population;
   plan.iterations = iterations;
@@ -220,6 +246,6 @@ int run(int argc, char** argv) {
 
 }  // namespace
 
-int main(int argc, char** argv) {
-  return arcik::app::guardedMain(kProgram, [&] { return run(argc, argv); });
+int arcik::app::paperExperimentsMain(int argc, char** argv) {
+  return guardedMain(kProgram, [&] { return run(argc, argv); });
 }

@@ -14,6 +14,7 @@
 
 #include "app_main.hpp"
 #include "app_support.hpp"
+#include "program_mains.hpp"
 #include "interruption.hpp"
 #include <algorithm>
 #include <cctype>
@@ -28,7 +29,7 @@
 #include "arcik/analysis/scene_runs.hpp"
 #include "arcik/collision/collision_penalty.hpp"
 #include "arcik/errors.hpp"
-#include "arcik/ik/solver_factory.hpp"
+#include "arcik/ik/solver_registry.hpp"
 #include "arcik/io/atomic_file.hpp"
 #include "arcik/io/scene.hpp"
 #include "scene_report.hpp"
@@ -41,11 +42,6 @@ constexpr int kExitNoSolution = 3;
 constexpr int kMaxRuns = 1000000;
 
 using arcik::app::BadInput;
-
-std::string lower(std::string s) {
-  std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return std::tolower(c); });
-  return s;
-}
 
 // Progress on stderr for several runs: one updating line on a terminal, else a line per 10%.
 class Progress {
@@ -74,7 +70,14 @@ int run(int argc, char** argv) {
   std::string scene_path, solver_name, out, figure, seed_text, runs_text = "1", time_limit_text = "0", records_text;
   bool no_penalty = false, no_figure = false, quiet = false, require_all = false, no_plan = false;
   app.add_option("scene", scene_path, "scene file (YAML, docs/scene_format.md)")->required();
-  app.add_option("--solver", solver_name, "solver name (default: the scene's, else pso_lm)");
+  app.add_option("--solver", solver_name, "solver name or alias (default: the scene's, else pso_lm); the scene's params apply to its own solver only");
+  std::vector<std::string> param_texts;
+  app.add_option("--param", param_texts, "solver parameter key=value, repeatable; overrides the scene's (names: --list-solvers)");
+  struct ListSolvers { bool markdown; };  // thrown by the flags below: listing needs no scene
+  app.add_flag_callback("--list-solvers", [] { throw ListSolvers{false}; },
+                        "print every solver: name, aliases, summary, parameters, one a line, and exit");
+  app.add_flag_callback("--list-solvers-markdown", [] { throw ListSolvers{true}; },
+                        "print the solvers' parameter tables (Markdown, as in docs/solvers.md) and exit");
   CLI::Option* seed_opt = app.add_option("--seed", seed_text, "base seed, 0..2^64-1 (default: the scene's solver.seed, else 1)");
   app.add_option("--runs", runs_text, "independent solves, seeds derived from the base seed (at most 1000000)")
       ->capture_default_str();
@@ -97,6 +100,9 @@ int run(int argc, char** argv) {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
     return app.exit(e);
+  } catch (const ListSolvers& l) {
+    std::cout << (l.markdown ? arcik::solverParamsMarkdown() : arcik::solverListText()) << std::flush;
+    return 0;
   } catch (const CLI::ParseError& e) {
     throw BadInput(e.what());
   }
@@ -109,14 +115,16 @@ int run(int argc, char** argv) {
   if (!records_text.empty() && !arcik::parseRecordLevel(records_text, records))
     throw BadInput("--records: must be summary, runs or full (got '" + records_text.substr(0, 40) + "')");
   if (!solver_name.empty()) {
-    solver_name = lower(solver_name);
-    const auto known = arcik::solverNames();
-    if (std::find(known.begin(), known.end(), solver_name) == known.end()) {
-      std::string list;
-      for (const auto& k : known) list += (list.empty() ? "" : ", ") + k;
-      throw BadInput("--solver: unknown solver '" + solver_name + "' (known: " + list + ")");
+    if (!arcik::hasSolver(solver_name)) {
+      try {
+        arcik::makeSolver(solver_name);
+      } catch (const arcik::ParameterError& e) {
+        throw BadInput("--" + std::string(e.what()));  // "--solver: unknown solver 'x'; did you mean ...; known ..."
+      }
     }
+    solver_name = arcik::solverInfo(solver_name).name;
   }
+  const arcik::ParamMap cli_params = arcik::app::parseParamOptions(param_texts);
 
   const arcik::Scene scene = arcik::loadScene(scene_path);
   const std::string stem = std::filesystem::path(scene_path).stem().string();
@@ -146,7 +154,16 @@ int run(int argc, char** argv) {
   const arcik::app::Interruption interruption(time_limit_s);
   const arcik::SceneSetup setup = arcik::makeSceneSetup(scene);
   arcik::SceneRunPlan plan = arcik::scenePlan(scene);
-  if (!solver_name.empty()) plan.solver = solver_name;
+  if (!solver_name.empty() && solver_name != plan.solver) {
+    plan.solver = solver_name;
+    plan.params.clear();  // the scene's params belong to the scene's solver
+  }
+  for (const auto& [key, value] : cli_params) plan.params.insert_or_assign(key, value);
+  try {
+    arcik::makeSolver(plan.solver, plan.params);
+  } catch (const arcik::ParameterError& e) {
+    throw BadInput("--param " + std::string(e.what()));  // "--param limit: must be an integer >= 0 (got -1)"
+  }
   if (seed_given) plan.options.seed = seed;
   plan.runs = runs;
   plan.penalize = !no_penalty;
@@ -165,7 +182,7 @@ int run(int argc, char** argv) {
     arcik::PlannerOptions planner_options = scene.planning.options;
     planner_options.stop = interruption.flag();
     const arcik::MotionPlanner planner(setup.checker, planner_options);
-    std::shared_ptr<const arcik::Solver> ik = arcik::makeSolver(plan.solver);
+    std::shared_ptr<const arcik::Solver> ik = arcik::makeSolver(plan.solver, plan.params);
     if (scene.planning.waypoints.empty()) {
       arcik::IkProblem goal_problem = setup.problem;
       if (plan.penalize && scene.collision.penalty_weight > 0.0)
@@ -254,6 +271,6 @@ int run(int argc, char** argv) {
 
 }  // namespace
 
-int main(int argc, char** argv) {
-  return arcik::app::guardedMain(kProgram, [&] { return run(argc, argv); });
+int arcik::app::planSceneMain(int argc, char** argv) {
+  return guardedMain(kProgram, [&] { return run(argc, argv); });
 }

@@ -13,6 +13,7 @@
 #include <sstream>
 
 #include "app_support.hpp"
+#include "arcik/ik/solver_registry.hpp"
 #include "arcik/io/atomic_file.hpp"
 #include "arcik/kinematics/forward_kinematics.hpp"
 
@@ -162,6 +163,7 @@ nlohmann::json resultHead(const SceneReport& rep) {
   if (!rep.label.empty()) j["label"] = rep.label;
   j["command_line"] = rep.command_line;
   j["solver"] = plan.solver;
+  j["solver_params"] = app::paramsJson(solverParamValues(plan.solver, plan.params));
   j["seed"] = plan.options.seed;
   j["penalty"] = plan.penalize && scene.collision.penalty_weight > 0.0;
   j["options"] = {{"population", plan.options.population},

@@ -53,7 +53,8 @@ std::vector<SolveRecord> runJobs(const Robot& robot, const ExperimentPlan& plan,
   records.reserve(plan.solvers.size() * jobs.size() * static_cast<std::size_t>(runs_per_job));
   const int total = static_cast<int>(jobs.size()) * runs_per_job;
   for (const auto& name : plan.solvers) {
-    const auto solver = makeSolver(name);
+    const auto it = plan.params.find(name);
+    const auto solver = makeSolver(name, it != plan.params.end() ? it->second : ParamMap{});
     if (plan.warm_up) solver->solve(base, solveOptions(plan, experimentSeed(plan.seed, name, 0, 0, 0)));
     int done = 0;
     for (const Job& job : jobs) {
@@ -85,9 +86,13 @@ void ExperimentPlan::validate() const {
     std::string lower = s;
     std::transform(lower.begin(), lower.end(), lower.begin(), [](unsigned char c) { return std::tolower(c); });
     require(s == lower, "ExperimentPlan::solvers", "names must be lower case (got '" + s + "')");
-    (void)makeSolver(s);  // throws ParameterError("solver", ...) for an unknown name
+    const auto it = params.find(s);
+    (void)makeSolver(s, it != params.end() ? it->second : ParamMap{});  // ParameterError("solver" / <parameter>, ...)
     require(seen.insert(s).second, "ExperimentPlan::solvers", "lists '" + s + "' twice");
   }
+  for (const auto& entry : params)
+    require(seen.count(entry.first) == 1, "ExperimentPlan::params",
+            "has parameters for '" + entry.first + "', which is not in the solvers");
   require(population >= 2, "ExperimentPlan::population", "must be >= 2 (got " + std::to_string(population) + ")");
   require(iterations >= 1, "ExperimentPlan::iterations", "must be >= 1 (got " + std::to_string(iterations) + ")");
   require(std::isfinite(tolerance_mm) && tolerance_mm >= 0.0, "ExperimentPlan::tolerance_mm", "must be >= 0");

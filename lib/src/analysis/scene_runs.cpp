@@ -31,12 +31,13 @@ SceneSetup makeSceneSetup(const Scene& scene) {
 
 void SceneRunPlan::validate() const {
   require(runs >= 1, "SceneRunPlan::runs", "must be >= 1 (got " + std::to_string(runs) + ")");
-  makeSolver(solver);  // throws ParameterError("solver", ...) listing the known names
+  makeSolver(solver, params);  // throws ParameterError("solver" / <parameter>, ...)
 }
 
 SceneRunPlan scenePlan(const Scene& scene) {
   SceneRunPlan plan;
   plan.solver = scene.solver.name;
+  plan.params = scene.solver.params;
   plan.options = scene.solver.options;
   return plan;
 }
@@ -48,7 +49,7 @@ std::uint64_t sceneRunSeed(std::uint64_t base, int run) {
 
 std::vector<SceneRun> runScene(const SceneSetup& setup, const SceneRunPlan& plan, const SceneRunProgress& progress) {
   plan.validate();
-  const auto solver = makeSolver(plan.solver);
+  const auto solver = makeSolver(plan.solver, plan.params);
   // Weight 0 means "no penalty" in CollisionOptions; CollisionPenalty itself needs w > 0.
   const bool penalize = plan.penalize && setup.checker->options().penalty_weight > 0.0;
   auto scratch = setup.obstacle_checker->makeScratch();

@@ -200,6 +200,10 @@ namespace detail {
 
 std::string paramDidYouMean(const std::string& word, const std::vector<std::string>& candidates) {
   if (word.size() > 64) return "";
+  // A nested parameter written without its prefix: "inertia" for "pso.inertia".
+  for (const auto& c : candidates)
+    if (c.size() > word.size() + 1 && c.compare(c.size() - word.size() - 1, std::string::npos, "." + word) == 0)
+      return "; did you mean '" + c + "'?";
   std::string best;
   std::size_t best_d = std::numeric_limits<std::size_t>::max();
   for (const auto& c : candidates) {

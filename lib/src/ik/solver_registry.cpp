@@ -162,6 +162,19 @@ SolverInfo solverInfo(const std::string& name) { return registry().find(name).in
 
 bool hasSolver(const std::string& name) { return registry().has(name); }
 
+ParamMap solverParamValues(const std::string& name, const ParamMap& params) {
+  makeSolver(name, params);  // every key known, every value allowed
+  ParamMap out;
+  for (const ParamInfo& p : solverInfo(name).params) {
+    const auto given = params.find(p.name);
+    ParamValue typed(false);
+    p.check(given != params.end() ? given->second : ParamValue(p.default_value), &typed);
+    if (p.type == ParamType::Enum) typed = ParamValue(p.values.at(static_cast<std::size_t>(std::get<long long>(typed.value()))));
+    out.emplace(p.name, typed);
+  }
+  return out;
+}
+
 std::string solverListText() {
   std::string s;
   for (const auto& i : registry().infos()) {

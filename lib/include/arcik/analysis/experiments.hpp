@@ -12,10 +12,12 @@
 #include <Eigen/Core>
 #include <cstdint>
 #include <functional>
+#include <map>
 #include <string>
 #include <vector>
 
 #include "arcik/analysis/statistics.hpp"
+#include "arcik/ik/params.hpp"
 #include "arcik/ik/solver.hpp"
 #include "arcik/model/robot.hpp"
 
@@ -24,6 +26,7 @@ namespace arcik {
 // Thread safety: a value type; distinct objects may be used concurrently, one object not.
 struct ExperimentPlan {
   std::vector<std::string> solvers;  // factory names (makeSolver); order kept in the outputs
+  std::map<std::string, ParamMap> params;  // by solver name: its parameters (makeSolver(name, params))
   std::uint64_t seed = 1;            // base seed; each solve's seed is experimentSeed(...)
   int population = 20;               // paper section 4
   int iterations = 80;               // paper section 4

@@ -40,6 +40,7 @@ SceneSetup makeSceneSetup(const Scene& scene);
 // Thread safety: a value type; distinct objects may be used concurrently, one object not.
 struct SceneRunPlan {
   std::string solver = "pso_lm";  // factory name (makeSolver)
+  ParamMap params;                // the solver's parameters: makeSolver(solver, params)
   SolveOptions options;           // population, iterations, budgets, tolerance; seed = base seed
   int runs = 1;                   // >= 1
   // Add the collision penalty to the objective. Off: solve the plain reach problem and only

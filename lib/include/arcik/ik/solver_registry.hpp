@@ -65,6 +65,10 @@ SolverInfo solverInfo(const std::string& name);
 // Whether a name or alias (case-insensitive) names a solver.
 bool hasSolver(const std::string& name);
 
+// Every parameter of the solver with the value it gets from `params` (typed: long long, double,
+// bool; enums by name) or else its default, for records of a run. Throws as makeSolver.
+ParamMap solverParamValues(const std::string& name, const ParamMap& params = {});
+
 // One line per solver: "ba (bat): Bat algorithm (Yang 2010): f_min, f_max, ...". 
 std::string solverListText();
 // The parameter tables of docs/solvers.md (Markdown), one per solver.
