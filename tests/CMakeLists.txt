@@ -4,6 +4,7 @@ include(Catch)
 # One test binary for the whole suite keeps link time low on 2 cores.
 file(GLOB_RECURSE ARCIK_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 list(FILTER ARCIK_TEST_SOURCES EXCLUDE REGEX "/o0/")  # a program of its own, below
+list(FILTER ARCIK_TEST_SOURCES EXCLUDE REGEX "/apps/registered_solver_apps.cpp$")  # a program of its own, below
 add_executable(arcik_tests ${ARCIK_TEST_SOURCES})
 target_link_libraries(arcik_tests PRIVATE arcik::arcik Catch2::Catch2)
 target_include_directories(arcik_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
@@ -126,4 +127,22 @@ if(TARGET arcik_bench)
                      -P ${CMAKE_CURRENT_SOURCE_DIR}/apps/check_bench_figure.cmake)
     set_tests_properties(plot_bench_figure PROPERTIES FIXTURES_REQUIRED bench_smoke LABELS bench)
   endif()
+endif()
+
+# Solver parameters by name (docs/solvers.md): --param and scenes' params in both programs,
+# plan_scene --list-solvers, and a solver registered by a program of one's own
+# (registered_solver_apps.cpp, over program_mains.hpp) run by name through both.
+if(TARGET arcik_plan_scene AND TARGET arcik_paper_experiments)
+  add_executable(registered_solver_apps apps/registered_solver_apps.cpp)
+  target_link_libraries(registered_solver_apps PRIVATE arcik_plan_scene arcik_paper_experiments)
+  target_compile_options(registered_solver_apps PRIVATE -Wall -Wextra -Wpedantic)
+  add_test(NAME solver_params_cli
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/apps/check_params.sh $<TARGET_FILE_DIR:plan_scene>
+                   $<TARGET_FILE_DIR:registered_solver_apps> ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/solver_params_cli)
+  set_tests_properties(solver_params_cli PROPERTIES LABELS apps TIMEOUT 300)
+  # docs/solvers.md's parameter tables are the registry's (scripts/solver_tables.sh regenerates them).
+  add_test(NAME docs_solver_tables
+           COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/solver_tables.sh --check $<TARGET_FILE:plan_scene>
+                   ${PROJECT_SOURCE_DIR}/docs/solvers.md)
+  set_tests_properties(docs_solver_tables PROPERTIES LABELS docs)
 endif()
