@@ -84,7 +84,7 @@ TEST_CASE("registry: bad names, types and values name the key and its range", "[
   CHECK_THAT(e.what(), Catch::Contains("solver 'abc' has no parameter 'limt'; did you mean 'limit'?"));
   e = errorOf([] { makeSolver("pso_lm", {{"inertia", 0.5}}); });
   CHECK(e.field() == "inertia");
-  CHECK_THAT(e.what(), Catch::Contains("known: pso.inertia"));
+  CHECK_THAT(e.what(), Catch::Contains("did you mean 'pso.inertia'?"));  // the prefix forgotten
   e = errorOf([] { makeSolver("abc", {{"limit", -1}}); });
   CHECK(e.field() == "limit");
   CHECK_THAT(e.what(), Catch::Contains("must be an integer >= 0 (got -1)"));
