@@ -127,6 +127,18 @@ int run(int argc, char** argv) {
   const arcik::ParamMap cli_params = arcik::app::parseParamOptions(param_texts);
 
   const arcik::Scene scene = arcik::loadScene(scene_path);
+  // The solver and its parameters, checked before any output is touched.
+  arcik::SceneRunPlan plan = arcik::scenePlan(scene);
+  if (!solver_name.empty() && solver_name != plan.solver) {
+    plan.solver = solver_name;
+    plan.params.clear();  // the scene's params belong to the scene's solver
+  }
+  for (const auto& [key, value] : cli_params) plan.params.insert_or_assign(key, value);
+  try {
+    arcik::makeSolver(plan.solver, plan.params);
+  } catch (const arcik::ParameterError& e) {
+    throw BadInput("--param " + std::string(e.what()));  // "--param limit: must be an integer >= 0 (got -1)"
+  }
   const std::string stem = std::filesystem::path(scene_path).stem().string();
   if (out.empty()) out = "out/" + stem + ".json";
   if (figure.empty()) figure = "out/" + stem + ".png";
@@ -153,17 +165,6 @@ int run(int argc, char** argv) {
   // From here on Ctrl-C, SIGTERM and --time-limit stop the work and keep what it found.
   const arcik::app::Interruption interruption(time_limit_s);
   const arcik::SceneSetup setup = arcik::makeSceneSetup(scene);
-  arcik::SceneRunPlan plan = arcik::scenePlan(scene);
-  if (!solver_name.empty() && solver_name != plan.solver) {
-    plan.solver = solver_name;
-    plan.params.clear();  // the scene's params belong to the scene's solver
-  }
-  for (const auto& [key, value] : cli_params) plan.params.insert_or_assign(key, value);
-  try {
-    arcik::makeSolver(plan.solver, plan.params);
-  } catch (const arcik::ParameterError& e) {
-    throw BadInput("--param " + std::string(e.what()));  // "--param limit: must be an integer >= 0 (got -1)"
-  }
   if (seed_given) plan.options.seed = seed;
   plan.runs = runs;
   plan.penalize = !no_penalty;
