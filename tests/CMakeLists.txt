@@ -4,6 +4,7 @@ include(Catch)
 # One test binary for the whole suite keeps link time low on 2 cores.
 file(GLOB_RECURSE ARCIK_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 list(FILTER ARCIK_TEST_SOURCES EXCLUDE REGEX "/(o0|install)/")  # programs of their own (below; tests/install)
+list(FILTER ARCIK_TEST_SOURCES EXCLUDE REGEX "/apps/registered_solver_apps.cpp$")  # a program of its own, below
 # The experiment loops live with the programs (apps/analysis); without the apps, built here.
 if(NOT TARGET arcik_analysis)
   add_subdirectory(${PROJECT_SOURCE_DIR}/apps/analysis ${CMAKE_CURRENT_BINARY_DIR}/analysis_lib)
@@ -141,3 +142,21 @@ endif()
 add_test(NAME include_layers COMMAND python3 ${PROJECT_SOURCE_DIR}/scripts/check_layers.py ${PROJECT_SOURCE_DIR})
 add_test(NAME include_layers_self_test COMMAND python3 ${PROJECT_SOURCE_DIR}/scripts/check_layers.py --self-test)
 set_tests_properties(include_layers include_layers_self_test PROPERTIES LABELS layers)
+
+# Solver parameters by name (docs/solvers.md): --param and scenes' params in both programs,
+# plan_scene --list-solvers, and a solver registered by a program of one's own
+# (registered_solver_apps.cpp, over program_mains.hpp) run by name through both.
+if(TARGET arcik_plan_scene AND TARGET arcik_paper_experiments)
+  add_executable(registered_solver_apps apps/registered_solver_apps.cpp)
+  target_link_libraries(registered_solver_apps PRIVATE arcik_plan_scene arcik_paper_experiments)
+  target_compile_options(registered_solver_apps PRIVATE -Wall -Wextra -Wpedantic)
+  add_test(NAME solver_params_cli
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/apps/check_params.sh $<TARGET_FILE_DIR:plan_scene>
+                   $<TARGET_FILE_DIR:registered_solver_apps> ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/solver_params_cli)
+  set_tests_properties(solver_params_cli PROPERTIES LABELS apps TIMEOUT 300)
+  # docs/solvers.md's parameter tables are the registry's (scripts/solver_tables.sh regenerates them).
+  add_test(NAME docs_solver_tables
+           COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/solver_tables.sh --check $<TARGET_FILE:plan_scene>
+                   ${PROJECT_SOURCE_DIR}/docs/solvers.md)
+  set_tests_properties(docs_solver_tables PROPERTIES LABELS docs)
+endif()

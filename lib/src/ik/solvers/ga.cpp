@@ -11,21 +11,11 @@
 #include "arcik/errors.hpp"
 #include "arcik/ik/search.hpp"
 #include "ik/kernels/ga_breed.hpp"
+#include "arcik/ik/solver_params.hpp"
 
 namespace arcik {
 
-void GaParams::validate() const {
-  require(tournament_size >= 1, "GaParams::tournament_size", "must be >= 1 (1 = no selection pressure)");
-  require(std::isfinite(crossover_probability) && crossover_probability >= 0.0 && crossover_probability <= 1.0,
-          "GaParams::crossover_probability", "must be in [0, 1]");
-  require(std::isfinite(sbx_variable_probability) && sbx_variable_probability >= 0.0 && sbx_variable_probability <= 1.0,
-          "GaParams::sbx_variable_probability", "must be in [0, 1]");
-  require(std::isfinite(eta_c) && eta_c >= 0.0 && eta_c <= 1000.0, "GaParams::eta_c", "must be in [0, 1000]");
-  require(std::isfinite(mutation_probability) && mutation_probability >= 0.0 && mutation_probability <= 1.0,
-          "GaParams::mutation_probability", "must be in [0, 1] (0 = 1/D)");
-  require(std::isfinite(eta_m) && eta_m >= 0.0 && eta_m <= 1000.0, "GaParams::eta_m", "must be in [0, 1000]");
-  require(elite_count >= 0, "GaParams::elite_count", "must be >= 0");
-}
+void GaParams::validate() const { gaParameters().validate(*this); }
 
 GaSolver::GaSolver(GaParams params) : params_(params) { params_.validate(); }
 
