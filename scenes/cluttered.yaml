@@ -79,6 +79,6 @@ obstacles:
   - {type: capsule, name: capsule69, center: [-101.5, 10.7, 290.8], radius: 12, length: 38, rpy: [0, -0.9, 2.6]}
   - {type: mesh, name: mesh70, file: meshes/cube20.stl, position: [-108.1, 5.4, 38.1], rpy: [-1, -1.3, -1.6], scale: 0.83}
 goal: {position: [4.5, 133.9, 215.2], tolerance: 0.01}
-solver: {name: pso_lm, population: 20, iterations: 200, seed: 1}
+solver: {name: pso_lm, population: 20, iterations: 200, seed: 1, stop_at_tolerance: true}
 collision: {safety_margin: 2, penalty_weight: 1000, capsules_per_section: 8, self_collision: true}
 planning: {planner: rrtconnect, time_limit: 10, seed: 1}

@@ -15,6 +15,6 @@ obstacles:
   - {type: box, name: lid, center: [0, 0, 215], size: [80, 80, 20]}
 start: {theta: [0, 1.5, 0, 0]}        # up through the slot, bent along it (y): clear of everything
 goal: {position: [120, 40, 220], tolerance: 0.01}
-solver: {name: pso_lm, population: 20, iterations: 200, seed: 1}
+solver: {name: pso_lm, population: 20, iterations: 200, seed: 1, stop_at_tolerance: true}
 collision: {safety_margin: 2, penalty_weight: 1000, capsules_per_section: 8, self_collision: true}
 planning: {planner: rrtconnect, time_limit: 10, seed: 1}    # plan the motion from the start (docs/planning.md)

@@ -11,7 +11,7 @@ obstacles:
   - {type: cylinder, name: post, center: [80, -60, 120], radius: 12, length: 240}
 start: {theta: [0, 0, 0, 0]}            # straight: the line's t = 0 point [0, 0, 360]
 goal: {position: [100, 0, 260], tolerance: 0.01}   # t = 10
-solver: {name: pso_lm, population: 20, iterations: 80, seed: 1}
+solver: {name: pso_lm, population: 20, iterations: 80, seed: 1, stop_at_tolerance: true}
 collision: {safety_margin: 2, penalty_weight: 1000, capsules_per_section: 8, self_collision: true}
 planning:
   planner: rrtconnect

@@ -3,8 +3,8 @@
 #include <set>
 #include <string>
 
-#include "arcik/analysis/experiments.hpp"
-#include "arcik/analysis/scene_runs.hpp"
+#include "analysis/experiments.hpp"
+#include "analysis/scene_runs.hpp"
 #include "arcik/ik/batch.hpp"
 #include "arcik/ik/rng.hpp"
 #include "arcik/seed.hpp"

@@ -757,7 +757,7 @@ class SceneReader {
       const auto it = where.find(e.field());
       // A rule at a key the file does not give (lm.max_damping for lm.initial_damping): name it.
       if (it == where.end()) p_.fail(v, e.what());
-      p_.fail(it->second, withoutField(e));
+      p_.fail(it->second, e.message());
     }
     return out;
   }

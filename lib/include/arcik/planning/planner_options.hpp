@@ -22,7 +22,9 @@ struct IkGoalOptions {
   int max_attempts = 100;        // IK solves before sampling gives up
   double min_separation = 0.05;  // rad, Euclidean in configuration space: closer = duplicate
   std::uint64_t seed = 1;        // attempt k solves with a seed derived from (seed, k)
-  SolveOptions solve;            // budget of each IK solve (seed and tolerance are set per attempt)
+  // Budget of each IK solve (seed and tolerance are set per attempt); a goal is any configuration
+  // within tolerance_mm, so a solve stops once it finds one.
+  SolveOptions solve = [] { SolveOptions o; o.stop_at_tolerance = true; return o; }();
 
   void validate() const;
 };
@@ -72,7 +74,8 @@ struct ChainOptions {
   double closeness_weight = 1e-3;
   int candidates = 4;
   bool penalize_collisions = true;     // add the collision penalty to every IK solve
-  SolveOptions solve;                  // IK budget; seeds derive from solve.seed and the target index
+  // IK budget, stopping once within tolerance; seeds derive from solve.seed and the target index.
+  SolveOptions solve = [] { SolveOptions o; o.stop_at_tolerance = true; return o; }();
 
   void validate() const;
 };
