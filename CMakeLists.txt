@@ -47,6 +47,9 @@ add_library(arcik::arcik ALIAS arcik)
 target_include_directories(arcik PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/lib/include>
   $<INSTALL_INTERFACE:include>)
+# The internal kernels (lib/src/ik/kernels: fast math, lanes, evaluation windows) are included as
+# "ik/kernels/..." by the library and its tests only; they are not installed.
+target_include_directories(arcik PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/lib/src)
 # OMPL 1.5 ships no imported target: its planning types are part of arcik's public API. Its
 # OMPL_LIBRARIES also names Boost and ODE development libraries that libompl.so already links
 # itself; linking libompl alone spares users those -dev packages.

@@ -4,9 +4,12 @@ include(Catch)
 # One test binary for the whole suite keeps link time low on 2 cores.
 file(GLOB_RECURSE ARCIK_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 list(FILTER ARCIK_TEST_SOURCES EXCLUDE REGEX "/o0/")  # a program of its own, below
-add_executable(arcik_tests ${ARCIK_TEST_SOURCES})
+# The third-party solver example is built into the suite too (tests/ik/test_custom_solver.cpp).
+add_executable(arcik_tests ${ARCIK_TEST_SOURCES} ${PROJECT_SOURCE_DIR}/docs/examples/differential_evolution.cpp)
 target_link_libraries(arcik_tests PRIVATE arcik::arcik Catch2::Catch2)
-target_include_directories(arcik_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+# lib/src: the tests hold the internal kernels against their reference versions.
+target_include_directories(arcik_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/lib/src
+                                                   ${PROJECT_SOURCE_DIR}/docs/examples)
 target_compile_definitions(arcik_tests PRIVATE
   ARCIK_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   ARCIK_BINARY_DIR="${PROJECT_BINARY_DIR}")
@@ -20,6 +23,7 @@ if(NOT BUILD_SHARED_LIBS)
                                ${PROJECT_SOURCE_DIR}/lib/src/ik/solvers/ga.cpp)
   target_compile_options(arcik_simd_o0 PRIVATE -O0 -fno-trapping-math -fno-math-errno -ffp-contract=off)
   target_link_libraries(arcik_simd_o0 PRIVATE arcik::arcik)
+  target_include_directories(arcik_simd_o0 PRIVATE ${PROJECT_SOURCE_DIR}/lib/src)
   add_test(NAME simd_clones_at_O0 COMMAND arcik_simd_o0)
 endif()
 

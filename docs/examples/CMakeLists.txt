@@ -12,3 +12,7 @@ find_package(arcik REQUIRED)
 
 add_executable(plan_with_arcik plan_with_arcik.cpp)
 target_link_libraries(plan_with_arcik PRIVATE arcik::arcik)
+
+# A solver of your own against the installed headers (docs/solvers.md, "Writing your own solver").
+add_executable(solve_with_differential_evolution differential_evolution.cpp solve_with_differential_evolution.cpp)
+target_link_libraries(solve_with_differential_evolution PRIVATE arcik::arcik)

@@ -21,3 +21,4 @@ run("configure the example" ${CMAKE_COMMAND} -S ${SOURCE_DIR}/docs/examples -B $
     -DCMAKE_PREFIX_PATH=${WORK}/prefix -DCMAKE_BUILD_TYPE=Release)
 run("build the example" ${CMAKE_COMMAND} --build ${WORK}/build)
 run("run the example" ${WORK}/build/plan_with_arcik)
+run("run the custom solver example" ${WORK}/build/solve_with_differential_evolution)

@@ -40,8 +40,8 @@ class RecordingTerm final : public ResidualTerm {
   std::vector<Eigen::VectorXd>* seen_;
 };
 
-// Karaboga's ABC as AbcSolver documents it, one visit and one evaluate() at a time: the oracle
-// of the solver, which computes the FK of a phase's visits ahead in one batch.
+// Karaboga's ABC as AbcSolver documents it (with either update), one visit and one evaluate() at
+// a time: the oracle of the solver, which computes the FK of a phase's visits ahead in one batch.
 SolveResult sequentialAbc(const IkProblem& problem, const SolveOptions& o, const AbcParams& p) {
   detail::Search s(problem, o);
   const int d = s.dim(), sn = std::max(2, s.populationSize() / 2);
@@ -52,12 +52,20 @@ SolveResult sequentialAbc(const IkProblem& problem, const SolveOptions& o, const
   s.initPopulation(x, fx, sn);
   Eigen::VectorXi trials = Eigen::VectorXi::Zero(sn);
   auto visit = [&](int i) {
-    int j, k;
-    rng.indexPair(d, sn - 1, j, k);
-    if (k >= i) ++k;
-    const double phi = rng.uniform(-1.0, 1.0);
-    v = x.col(i);
-    v[j] = std::clamp(x(j, i) + phi * (x(j, i) - x(j, k)), s.lower()[j], s.upper()[j]);
+    if (p.update == AbcParams::Update::paper) {
+      // Djedili et al. Eq. 2: x_new = x_old + r (x_old - x_r), every dimension, r in [0, 1].
+      int k = rng.index(sn - 1);
+      if (k >= i) ++k;
+      const double r = rng.uniform();
+      for (int j = 0; j < d; ++j) v[j] = std::clamp(x(j, i) + r * (x(j, i) - x(j, k)), s.lower()[j], s.upper()[j]);
+    } else {
+      int j, k;
+      rng.indexPair(d, sn - 1, j, k);
+      if (k >= i) ++k;
+      const double phi = rng.uniform(-1.0, 1.0);
+      v = x.col(i);
+      v[j] = std::clamp(x(j, i) + phi * (x(j, i) - x(j, k)), s.lower()[j], s.upper()[j]);
+    }
     const double f = s.evaluate(v);
     if (f < fx[i]) {
       x.col(i) = v;
@@ -271,6 +279,50 @@ TEST_CASE("abc rejects invalid parameters", "[solver][abc]") {
   checkField([] { AbcParams{-5}.validate(); }, "AbcParams::limit");
   CHECK_NOTHROW(AbcSolver(AbcParams{0}));
   CHECK_NOTHROW(AbcSolver(AbcParams{1}));
+}
+
+TEST_CASE("abc's paper update (Eq. 2) is its own deterministic variant within the bounds", "[solver][abc]") {
+  AbcParams paper;
+  paper.update = AbcParams::Update::paper;
+  const AbcSolver solver(paper);
+  checkDeterminism(solver);
+  checkEvaluatedWithinBounds(solver, kPaperTarget);
+  checkEvaluatedWithinBounds(solver, Eigen::Vector3d(300, 300, -100));  // pushes against the bounds
+  const IkProblem problem(dcmSCdcr(), kPaperTarget);
+  SolveOptions o;
+  o.seed = 3;
+  const SolveResult a = solver.solve(problem, o), b = AbcSolver().solve(problem, o);
+  CHECK(a.history.front() == b.history.front());  // the same initial colony
+  CHECK(a.theta != b.theta);
+  CHECK(a.history != b.history);
+  CHECK(a.history.back() < a.history.front());  // it does search
+  checkField([] {
+    AbcParams bad;
+    bad.update = static_cast<AbcParams::Update>(7);
+    bad.validate();
+  }, "AbcParams::update");
+}
+
+TEST_CASE("abc's paper update equals the plain loop of Eq. 2 bit for bit", "[solver][abc]") {
+  AbcParams p;
+  p.update = AbcParams::Update::paper;
+  for (std::uint64_t seed : {1, 2, 9}) {
+    SolveOptions o;
+    o.seed = seed;
+    const IkProblem problem(dcmSCdcr(), kPaperTarget);
+    testing::checkSameSolve(AbcSolver(p).solve(problem, o), sequentialAbc(problem, o, p));
+  }
+  SECTION("small colony, scouts, evaluation cap inside a phase, an extra term") {
+    p.limit = 2;
+    SolveOptions o;
+    o.population = 7;
+    o.iterations = 50;
+    o.max_evaluations = 3 * 2 * 30 + 2;
+    IkProblem problem(dcmSCdcr(), Eigen::Vector3d(-40, 25, 250));
+    testing::checkSameSolve(AbcSolver(p).solve(problem, o), sequentialAbc(problem, o, p));
+    problem.addTerm(std::make_shared<ClosenessTerm>(problem.robot().straightConfiguration(), 0.3));
+    testing::checkSameSolve(AbcSolver(p).solve(problem, o), sequentialAbc(problem, o, p));
+  }
 }
 
 TEST_CASE("abc on an unreachable target", "[solver][abc]") { checkUnreachable(AbcSolver()); }

@@ -13,9 +13,12 @@
 #include <vector>
 
 #include "arcik/errors.hpp"
+#include "arcik/ik/closeness_term.hpp"
+#include "arcik/ik/search_context.hpp"
 #include "arcik/ik/solvers/bat.hpp"
 #include "arcik/ik/solvers/ga.hpp"
 #include "arcik/model/presets.hpp"
+#include "support/solver_checks.hpp"
 
 using namespace arcik;
 
@@ -277,6 +280,7 @@ TEST_CASE("BA rejects every invalid parameter, naming it", "[solver][ba]") {
                             [](BatParams& p) { p.gamma = kInf; }}},
       {"BatParams::walk_scale", {[](BatParams& p) { p.walk_scale = kNaN; }, [](BatParams& p) { p.walk_scale = 0.0; },
                                  [](BatParams& p) { p.walk_scale = 1.5; }}},
+      {"BatParams::frequency", {[](BatParams& p) { p.frequency = static_cast<BatParams::Frequency>(5); }}},
   };
   for (const auto& [field, spoils] : cases)
     for (const auto& spoil : spoils) checkRejected(make, BatParams{}, spoil, field);
@@ -287,6 +291,108 @@ TEST_CASE("BA rejects every invalid parameter, naming it", "[solver][ba]") {
   edge.alpha = 1.0;
   edge.walk_scale = 1.0;
   CHECK_NOTHROW(BatSolver(edge));
+}
+
+namespace {
+
+// Yang's loop as BatSolver documents it (either frequency), bat by bat, one evaluate() each and
+// plain branches: the oracle of the solver, which evaluates the bats through a look-ahead window
+// with lane moves and selects.
+SolveResult sequentialBat(const IkProblem& problem, const SolveOptions& o, const BatParams& p) {
+  SearchContext s(problem, o);
+  const int n = s.populationSize(), d = s.dim();
+  auto& rng = s.rng();
+  Eigen::MatrixXd x;
+  Eigen::VectorXd fx;
+  s.initPopulation(x, fx, n);
+  Eigen::MatrixXd v = Eigen::MatrixXd::Zero(d, n);
+  Eigen::VectorXd loud = Eigen::VectorXd::Constant(n, p.loudness), pulse = Eigen::VectorXd::Constant(n, p.pulse_rate);
+  Eigen::Index b;
+  fx.minCoeff(&b);
+  Eigen::VectorXd best = x.col(b), c(d), eps(d);
+  double fbest = fx[b];
+  while (s.nextIteration()) {
+    const double t = s.iteration();
+    const double step = loud.mean() * p.walk_scale;
+    const double pulse_now = p.pulse_rate * (1.0 - std::exp(-p.gamma * t));
+    for (int i = 0; i < n; ++i) {
+      const double beta = rng.uniform();
+      const double f_i = p.frequency == BatParams::Frequency::yang ? p.f_min + (p.f_max - p.f_min) * beta  // Yang Eq. 2
+                                                                   : p.f_max * beta * (p.f_max - p.f_min);  // paper Eq. 6
+      const bool walk = rng.uniform() > pulse[i];
+      if (walk)
+        for (int j = 0; j < d; ++j) eps[j] = rng.uniform(-1.0, 1.0);
+      const double u = rng.uniform();
+      for (int j = 0; j < d; ++j) {
+        const double vj = v(j, i) + (x(j, i) - best[j]) * f_i;  // Eq. 3
+        const double flown = x(j, i) + vj;                       // Eq. 4
+        v(j, i) = flown < s.lower()[j] || flown > s.upper()[j] ? 0.0 : vj;
+        const double cj = walk ? best[j] + eps[j] * step * s.range()[j] : flown;  // Eq. 5
+        c[j] = std::min(std::max(cj, s.lower()[j]), s.upper()[j]);
+      }
+      const double f = s.evaluate(c);
+      if (u < loud[i] && f < fx[i]) {
+        x.col(i) = c;
+        fx[i] = f;
+        loud[i] *= p.alpha;
+        pulse[i] = pulse_now;
+      }
+      if (f < fbest) {
+        fbest = f;
+        best = c;
+      }
+    }
+  }
+  return s.finish("ba");
+}
+
+}  // namespace
+
+TEST_CASE("BA equals Yang's sequential loop bit for bit, either frequency", "[solver][ba]") {
+  for (BatParams::Frequency form : {BatParams::Frequency::yang, BatParams::Frequency::paper}) {
+    BatParams p;
+    p.frequency = form;
+    INFO("frequency form " << static_cast<int>(form));
+    for (std::uint64_t seed : {1, 2, 3, 17}) {
+      SolveOptions o;
+      o.seed = seed;
+      const IkProblem problem(dcmSCdcr(), kPaperTarget);
+      testing::checkSameSolve(BatSolver(p).solve(problem, o), sequentialBat(problem, o, p));
+    }
+    SECTION("odd swarm, evaluation cap inside an iteration, an extra term") {
+      SolveOptions o;
+      o.population = 13;
+      o.iterations = 60;
+      o.max_evaluations = 13 * 31 + 5;
+      IkProblem problem(dcmSCdcr(), Eigen::Vector3d(-40, 25, 250));
+      testing::checkSameSolve(BatSolver(p).solve(problem, o), sequentialBat(problem, o, p));
+      problem.addTerm(std::make_shared<ClosenessTerm>(problem.robot().straightConfiguration(), 0.3));
+      testing::checkSameSolve(BatSolver(p).solve(problem, o), sequentialBat(problem, o, p));
+    }
+  }
+}
+
+TEST_CASE("BA's paper frequency (Eq. 6) is its own deterministic variant within the bounds", "[solver][ba]") {
+  BatParams paper;
+  paper.frequency = BatParams::Frequency::paper;
+  const BatSolver solver(paper);
+  checkDeterminism(solver);
+  checkEverythingWithinBounds(solver);
+  // The forms differ only in the flights. With the default pulse rate 0.1 most moves are local
+  // walks around x*, and a flight (which moves away from x* for f >= 0) seldom improves a bat:
+  // on the paper's target both forms may then end on the same walks. With r0 = 0.9 most moves
+  // are flights.
+  BatParams yang_flights, paper_flights = paper;
+  yang_flights.pulse_rate = paper_flights.pulse_rate = 0.9;
+  const IkProblem problem(dcmSCdcr(), kPaperTarget);
+  for (std::uint64_t seed : {5, 6}) {
+    SolveOptions o;
+    o.seed = seed;
+    const SolveResult a = BatSolver(paper_flights).solve(problem, o), b = BatSolver(yang_flights).solve(problem, o);
+    CHECK(a.history.front() == b.history.front());  // the same initial swarm
+    CHECK(a.theta != b.theta);
+    CHECK(a.history != b.history);
+  }
 }
 
 // ---------------------------------------------------------------------------------------- GA

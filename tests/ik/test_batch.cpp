@@ -14,6 +14,7 @@
 #include "arcik/ik/solvers/pso_lm.hpp"
 #include "arcik/kinematics/forward_kinematics.hpp"
 #include "arcik/model/presets.hpp"
+#include "ik/kernels/evaluation_window.hpp"
 
 using namespace arcik;
 
@@ -135,18 +136,20 @@ TEST_CASE("evaluateAhead and accept keep evaluate's accounting; unaccepted colum
   o.max_evaluations = 4;
   detail::Search s(problem, o);
   term->calls = 0;
-  s.evaluateAhead(x);
+  kernels::EvaluationWindow ws_ahead(s, 8, kernels::EvaluationWindow::Rebuild::rest);
+  ws_ahead.evaluateAhead(x);
   CHECK(term->calls == 0);  // the terms wait for accept()
   CHECK(s.finish("probe").evaluations == 0);
   detail::Search t(problem, o);
   term->calls = 0;  // s.finish() evaluated its (default) best
-  t.evaluateAhead(x);
+  kernels::EvaluationWindow t_ahead(t, 8, kernels::EvaluationWindow::Rebuild::rest);
+  t_ahead.evaluateAhead(x);
   // Accept every column but the overall best, in order, until the cap.
   std::vector<int> accepted;
   double best = std::numeric_limits<double>::infinity();
   for (int i = 0; i < 8; ++i) {
     if (i == overall) continue;
-    const double f = t.accept(x.col(i), i);
+    const double f = t_ahead.accept(x.col(i), i);
     if (static_cast<int>(accepted.size()) < 4) {
       CHECK(std::abs(f - f_single[i]) <= 1e-12 * std::max(1.0, f_single[i]));
       accepted.push_back(i);

@@ -4,11 +4,14 @@
 
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <cstdint>
 #include <vector>
 
 #include "arcik/ik/rng.hpp"
+#include "ik/kernels/ziggurat.hpp"
 
-using arcik::detail::Rng;
+using arcik::Rng;
+using arcik::kernels::Ziggurat;
 
 namespace {
 
@@ -18,9 +21,9 @@ double density(double x) { return std::exp(-0.5 * x * x); }  // unnormalised, as
 }  // namespace
 
 TEST_CASE("the ziggurat's layers all have area V", "[rng]") {
-  const Rng::Ziggurat& z = Rng::ziggurat();
-  const int n = Rng::Ziggurat::kLayers;
-  const double r = Rng::Ziggurat::kR, v = Rng::Ziggurat::kV;
+  const Ziggurat& z = arcik::kernels::ziggurat();
+  const int n = Ziggurat::kLayers;
+  const double r = Ziggurat::kR, v = Ziggurat::kV;
   CHECK(z.x[1] == r);
   CHECK(z.x[n] == 0.0);
   // Base layer: the box [0, R] x [0, f(R)] plus the tail beyond R, integral sqrt(pi/2) erfc(R/sqrt 2).
@@ -54,7 +57,7 @@ TEST_CASE("normal() draws the standard normal", "[rng]") {
     const int b = x < lo ? 0 : x >= -lo ? bins + 1 : 1 + static_cast<int>((x - lo) / width);
     ++count[static_cast<std::size_t>(b)];
     ++fine[static_cast<std::size_t>(std::abs(x) < 0.4 ? std::min(79, static_cast<int>((x + 0.4) / 0.01)) : 80)];
-    beyond_r += std::abs(x) > Rng::Ziggurat::kR;
+    beyond_r += std::abs(x) > Ziggurat::kR;
   }
   REQUIRE(nonfinite == 0);
   const double m1 = s1 / n, m2 = s2 / n, m4 = s4 / n;
@@ -86,7 +89,7 @@ TEST_CASE("normal() draws the standard normal", "[rng]") {
   INFO("fine chi-square " << chi2_fine);
   CHECK(chi2_fine < 145.0);
   // The tail sampler's share: P(|x| > R) = erfc(R / sqrt 2), about 2.6e-4 (about 1030 draws here).
-  const double p = std::erfc(Rng::Ziggurat::kR / std::sqrt(2.0));
+  const double p = std::erfc(Ziggurat::kR / std::sqrt(2.0));
   CHECK(std::abs(static_cast<double>(beyond_r) - n * p) < 5.0 * std::sqrt(n * p));
 }
 
@@ -94,7 +97,7 @@ TEST_CASE("normal() in the tail beyond R follows the normal's tail", "[rng]") {
   // Conditioned on |x| > R the excess |x| - R has mean E = phi(R) / Q(R) - R (Q the upper tail
   // probability); checked on the draws that land there.
   Rng rng(7);
-  const double r = Rng::Ziggurat::kR;
+  const double r = Ziggurat::kR;
   double sum = 0.0;
   long hits = 0;
   for (int k = 0; k < 40000000; ++k) {
@@ -120,4 +123,19 @@ TEST_CASE("the same seed gives the same normals", "[rng]") {
     differs |= x != c.normal();
   }
   CHECK(differs);
+}
+
+TEST_CASE("normal() gives the bits of the plain ziggurat reference", "[rng][kernels]") {
+  // Seeds whose streams pass through the wedges and the tail many times.
+  for (std::uint64_t seed : {1ULL, 7ULL, 20261215ULL}) {
+    Rng a(seed), b(seed);
+    int tail = 0;
+    for (int k = 0; k < 200000; ++k) {
+      const double x = a.normal(), y = arcik::kernels::normalReference(b);
+      if (x != y) FAIL("draw " << k << " of seed " << seed << ": " << x << " != " << y);
+      tail += std::abs(x) > Ziggurat::kR;
+    }
+    CHECK(tail > 0);  // the tail branch was exercised
+    CHECK(a.next() == b.next());  // the same number of draws
+  }
 }

@@ -7,7 +7,7 @@
 
 #include "arcik/errors.hpp"
 #include "arcik/ik/rng.hpp"
-#include "arcik/kinematics/fast_math.hpp"
+#include "ik/kernels/fast_math.hpp"
 #include "arcik/kinematics/forward_kinematics.hpp"
 #include "arcik/model/presets.hpp"
 

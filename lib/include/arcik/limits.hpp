@@ -23,7 +23,7 @@ constexpr double kMinMotionToleranceMm = 1e-6;
 constexpr double kMinWaypointSpacingRad = 1e-6;
 constexpr double kMaxWaypointSpacingRad = 1e3;
 // Section angles (phi, theta and phi bounds), rad: the range of the fast reduced sin/cos
-// (kinematics/fast_math.hpp). Sections may curl beyond a full turn, but bounds of 1e300 let
+// (the FK's internal fast math). Sections may curl beyond a full turn, but bounds of 1e300 let
 // the solvers wander where every configuration is as useless as any other. Scene files are
 // stricter: |angle| <= 2 pi there (larger values are degrees written by mistake).
 constexpr double kMaxAngleRad = 1e5;

@@ -6,7 +6,7 @@
 
 #include "arcik/errors.hpp"
 #include "arcik/limits.hpp"
-#include "arcik/ik/search.hpp"
+#include "arcik/ik/search_context.hpp"
 
 namespace arcik {
 
@@ -50,9 +50,15 @@ std::string SolveResult::report() const {
   return buf;
 }
 
+void Solver::validate(const IkProblem& problem, const SolveOptions& options) const {
+  (void)problem;
+  (void)options;
+}
+
 SolveResult Solver::solve(const IkProblem& problem, const SolveOptions& options) const {
   options.validate(problem.robot());
-  detail::Search s(problem, options);
+  validate(problem, options);
+  SearchContext s(problem, options);
   search(s);
   return s.finish(name());
 }

@@ -5,7 +5,7 @@
 #include <cstring>
 
 #include "arcik/errors.hpp"
-#include "arcik/kinematics/fast_math.hpp"
+#include "ik/kernels/fast_math.hpp"
 
 // The 4- and 8-lane kernels and every helper that takes or returns their vectors are always
 // inlined into the AVX2 and AVX-512 clones (see fast_math.hpp), so GCC's note on the ABI of 32-

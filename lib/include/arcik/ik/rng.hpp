@@ -7,12 +7,12 @@
 #include <cmath>
 #include <cstdint>
 
-namespace arcik::detail {
+namespace arcik {
 
 // Thread safety: not thread-safe; one generator per solve call (scratch state).
 class Rng {
  public:
-  explicit Rng(std::uint64_t seed) : zig_(&ziggurat()) {
+  explicit Rng(std::uint64_t seed) : zig_x_(zigguratX()), zig_f_(zigguratF()) {
     for (auto& word : s_) word = splitmix(seed);
   }
   std::uint64_t next() {
@@ -48,36 +48,22 @@ class Rng {
     b = static_cast<int>(((x & 0xffffffffULL) * static_cast<std::uint64_t>(m)) >> 32);
   }
   // Standard normal: the ziggurat of Marsaglia & Tsang (2000) with 256 layers. One draw of
-  // next() gives the layer (its low 8 bits) and a signed 53-bit uniform (its high bits); about
-  // 98.5 % of draws end there with one multiplication and one comparison. The rest test a wedge
-  // (one exp) or sample the tail beyond R (Marsaglia 1964, two logs). 2.8x faster here than the
-  // polar method it replaced (10.8 -> 3.9 ns per normal, one micro-benchmark run), which took
-  // two uniforms, a log, a square root and a division per pair and rejected 21 % of the pairs.
+  // next() gives the layer (its low 8 bits) and a signed 53-bit uniform (its high bits); most
+  // draws end there with one multiplication and one comparison. The rest test a wedge (one exp)
+  // or sample the tail beyond R (Marsaglia 1964, two logs).
   double normal() {
     for (;;) {
       const std::uint64_t w = next();
       const int i = static_cast<int>(w & 255u);
       // In [-1, 1): the high 53 bits as a signed integer (an arithmetic shift), times 2^-52.
       const double u = static_cast<double>(static_cast<std::int64_t>(w) >> 11) * 0x1.0p-52;
-      const double x = u * zig_->x[i];
-      if (std::abs(x) < zig_->x[i + 1]) return x;  // inside the layer's box (for layer 0, |x| < R)
+      const double x = u * zig_x_[i];
+      if (std::abs(x) < zig_x_[i + 1]) return x;  // inside the layer's box (for layer 0, |x| < R)
       if (i == 0) return normalTail(u < 0.0);
-      const double y = zig_->f[i] + uniform() * (zig_->f[i + 1] - zig_->f[i]);
+      const double y = zig_f_[i] + uniform() * (zig_f_[i + 1] - zig_f_[i]);
       if (y < std::exp(-0.5 * x * x)) return x;  // under the curve in the layer's wedge
     }
   }
-
-  // The ziggurat's layers (tests check them): x[0] = V / f(R) the width of the base layer (box
-  // [0, R] x [0, f(R)] plus the tail), x[1] = R, and layer i >= 1 the box [0, x[i]] x [f(x[i]),
-  // f(x[i+1])], all of area V, with f(x) = exp(-x^2 / 2), f[i] = f(x[i]) and x[256] = 0.
-  struct Ziggurat {
-    static constexpr int kLayers = 256;
-    static constexpr double kR = 3.6541528853610088;
-    static constexpr double kV = 0.00492867323399;
-    double x[kLayers + 1];
-    double f[kLayers + 1];
-  };
-  static const Ziggurat& ziggurat();
 
  private:
   static std::uint64_t rotl(std::uint64_t x, int k) { return (x << k) | (x >> (64 - k)); }
@@ -89,8 +75,16 @@ class Rng {
   }
   // Beyond R, from the base layer: R + a with a = -log(U1) / R, kept when -2 log(U2) >= a^2.
   double normalTail(bool negative);
+  // The ziggurat's layer widths x[0..256] and heights f[0..256] (computed once, shared).
+  static const double* zigguratX();
+  static const double* zigguratF();
   std::uint64_t s_[4];
-  const Ziggurat* zig_;  // held, so normal() needs no guard of a function-local static
+  const double* zig_x_;  // held, so normal() needs no guard of a function-local static
+  const double* zig_f_;
 };
 
-}  // namespace arcik::detail
+namespace detail {
+using Rng = arcik::Rng;  // the former name, kept while callers move over
+}
+
+}  // namespace arcik

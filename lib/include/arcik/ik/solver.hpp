@@ -82,9 +82,17 @@ struct SolveResult {
 
 // An IK solver. `solve` is const and reentrant: all mutable state is local to the call, so one
 // solver object may serve several threads at once.
-class Solver;
+//
+// The extension point for a solver of your own (docs/solvers.md, "Writing your own solver"):
+// derive from Solver, implement name() and search(), and optionally validate(). solve() then
+//   1. checks the options (SolveOptions::validate, ParameterError naming the field),
+//   2. calls validate(problem, options), where a solver checks its parameters against the
+//      problem (throw ParameterError naming the field and its allowed range),
+//   3. creates one SearchContext (search_context.hpp) and calls search() with it,
+//   4. returns the context's best as the SolveResult.
+class SearchContext;
 namespace detail {
-class Search;
+using Search = SearchContext;  // the former name, kept while solvers move over
 }
 
 // Thread safety: immutable after construction; solve() is const and reentrant (one solver, any threads).
@@ -92,12 +100,18 @@ class Solver {
  public:
   virtual ~Solver() = default;
   virtual std::string name() const = 0;
-  // Validates the options, runs the search and packs the result.
+  // Validates the options and the solver's parameters, runs the search and packs the result.
   SolveResult solve(const IkProblem& problem, const SolveOptions& options) const;
+  // Called by solve() before the search, after the options were checked: throws ParameterError
+  // (naming the field) when the solver's parameters do not suit this problem or these options.
+  // The default accepts everything (parameters checked at construction need nothing more).
+  virtual void validate(const IkProblem& problem, const SolveOptions& options) const;
 
  protected:
-  // Just the algorithm: the shared machinery (bounds, budget, best tracking, progress) is `s`.
-  virtual void search(detail::Search& s) const = 0;
+  // Just the algorithm: the shared machinery (bounds, evaluation, budget, best tracking, stop
+  // policy, progress) is `s`. Must take every random choice from s.rng() and evaluate only
+  // configurations within [s.lower(), s.upper()].
+  virtual void search(SearchContext& s) const = 0;
 };
 
 }  // namespace arcik

@@ -6,7 +6,8 @@
 #include <vector>
 
 #include "arcik/errors.hpp"
-#include "arcik/ik/search.hpp"
+#include "arcik/ik/search_context.hpp"
+#include "ik/kernels/evaluation_window.hpp"
 
 namespace arcik {
 
@@ -16,112 +17,119 @@ namespace {
 // (budget spent) gives 0, so such a source is never chosen by an onlooker.
 double abcFitness(double f) { return f >= 0.0 ? 1.0 / (1.0 + f) : 1.0 + std::abs(f); }
 
+// One bee's move from food source i: the partner source k != i and, for Karaboga's update, the
+// dimension j and phi; for the paper's, the factor r (held in phi).
+struct Move {
+  int source, j, partner;
+  double phi;
+};
+
 }  // namespace
 
 void AbcParams::validate() const {
   require(limit >= 0, "AbcParams::limit", "must be >= 0 (0 = food sources * dimension)");
+  require(update == Update::karaboga || update == Update::paper, "AbcParams::update", "must be karaboga or paper");
 }
 
 AbcSolver::AbcSolver(AbcParams params) : params_(params) { params_.validate(); }
 
-void AbcSolver::search(detail::Search& s) const {
+// Karaboga & Basturk 2007, section 2 (the employed, onlooker and scout phases), as in Karaboga's
+// reference code: sources are updated in place, so later bees of a phase see earlier
+// improvements. A phase's random draws do not depend on the outcomes of its visits, so they are
+// made first; the visits then run in order through an evaluation window
+// (kernels/evaluation_window.hpp), which computes the FK of the whole phase at once and rebuilds
+// a candidate whose source or partner an earlier visit of the phase changed: the sequential
+// algorithm bit for bit.
+void AbcSolver::search(SearchContext& s) const {
   const int d = s.dim();
-  // Half the colony are employed bees, one per food source. A move needs a partner source
+  // SN food sources, one employed bee each (half the colony). A move needs a partner source
   // k != i, so a colony of 2 or 3 still gets two sources.
   const int sn = std::max(2, s.populationSize() / 2);
   const long long limit = params_.limit > 0 ? params_.limit : static_cast<long long>(sn) * d;
+  const bool paper = params_.update == AbcParams::Update::paper;
   auto& rng = s.rng();
+  const double* lo = s.lower().data();
+  const double* hi = s.upper().data();
+
+  // Initialisation: SN sources x_i = x_min + rand[0, 1] (x_max - x_min) (K&B 2007, Eq. 3).
   Eigen::MatrixXd x;
   Eigen::VectorXd fx;
   s.initPopulation(x, fx, sn);
   Eigen::VectorXi trials = Eigen::VectorXi::Zero(sn);
-  Eigen::VectorXd v(d), cumulative(sn);
-
-  // One bee's visit to source i (Karaboga's code): v = x_i except v_j = x_ij + phi (x_ij - x_kj),
-  // clamped onto the bounds, kept when better. Sources are updated in place, so later bees of
-  // the same phase see earlier improvements, as in the reference code. Comparing f rather than
-  // fit = 1 / (1 + f) orders the same way but keeps improving where 1 / (1 + f) rounds to 1.
-  struct Move {
-    int source, j, partner;
-    double phi;
-  };
-  std::vector<Move> moves(static_cast<std::size_t>(sn));
+  Eigen::VectorXd cumulative(sn), scout(d);
   Eigen::MatrixXd cand(d, sn);
+  std::vector<Move> moves(static_cast<std::size_t>(sn));
+
+  // The move of a bee at source i: k uniform over the other sources.
   auto draw = [&](int i) {
-    int j, k;
-    rng.indexPair(d, sn - 1, j, k);
-    if (k >= i) ++k;  // uniform over the other sources
-    return Move{i, j, k, rng.uniform(-1.0, 1.0)};
+    Move m{i, 0, 0, 0.0};
+    if (paper) {
+      m.partner = rng.index(sn - 1);
+      m.phi = rng.uniform();  // r in [0, 1]
+    } else {
+      rng.indexPair(d, sn - 1, m.j, m.partner);
+      m.phi = rng.uniform(-1.0, 1.0);  // phi in [-1, 1]
+    }
+    if (m.partner >= i) ++m.partner;
+    return m;
   };
-  // The random draws of a phase do not depend on the outcomes of its visits, so they are made
-  // first; the visits then run in order. A visit reads x(., source) and x(j, partner) and, when
-  // its candidate is kept, writes x(j, source). All candidates of a phase are built from the
-  // sources as they are before it and their FK computed ahead in one batch
-  // (Search::evaluateAhead); a visit whose inputs a kept candidate of the phase has changed
-  // since is rebuilt from the current sources and evaluated on its own (Search::evaluate). The
-  // result is the sequential visits' bit for bit (the batched FK gives tipPosition's bits);
-  // only the FK's cost changes.
-  // The phase in which each (source, dim) and each source last changed: a stamp instead of flags
-  // cleared every phase (their two memset calls a phase were about 1 % of ABC's time). Unsigned,
-  // so the count wraps; a wrapped stamp can only make a visit look stale, and a stale visit is
-  // rebuilt from the current sources, which is always right.
-  std::vector<std::uint32_t> changed(static_cast<std::size_t>(sn) * static_cast<std::size_t>(d), ~0u);
-  std::vector<std::uint32_t> source_changed(static_cast<std::size_t>(sn), ~0u);
-  std::uint32_t phase = 0;
-  const double* lo = s.lower().data();
-  const double* hi = s.upper().data();
-  // The loops below work on raw pointers held in locals: through the lambdas' captures every
-  // store into a source (a double) could alias them, and they were reloaded at each visit.
-  double* const xs = x.data();
-  double* const fs = fx.data();
-  int* const tr = trials.data();
-  double* const cs = cand.data();
-  double* const vs = v.data();
-  std::uint32_t* const ch = changed.data();
-  std::uint32_t* const sch = source_changed.data();
-  const Move* const ms = moves.data();
-  auto build = [=](const Move& m, double* c) __attribute__((always_inline)) {
-    const double* xi = xs + static_cast<std::ptrdiff_t>(m.source) * d;
-    for (int q = 0; q < d; ++q) c[q] = xi[q];  // d is small: no call to memmove
-    c[m.j] = std::clamp(xi[m.j] + m.phi * (xi[m.j] - xs[static_cast<std::ptrdiff_t>(m.partner) * d + m.j]), lo[m.j], hi[m.j]);
-  };
-  auto visitAll = [&](int count) {
-    for (int t = 0; t < count; ++t) build(ms[t], cs + static_cast<std::ptrdiff_t>(t) * d);
-    s.evaluateAhead(cand.leftCols(count));
-    const std::uint32_t now = ++phase;
-    for (int t = 0; t < count; ++t) {
-      const Move m = ms[t];
-      const int i = m.source;
-      double* c = cs + static_cast<std::ptrdiff_t>(t) * d;
-      const bool stale = sch[i] == now || ch[static_cast<std::ptrdiff_t>(m.partner) * d + m.j] == now;
-      double f;
-      if (stale) {
-        build(m, vs);
-        c[m.j] = vs[m.j];
-        f = s.evaluate(v);
-      } else {
-        f = s.accept(c, t);
-      }
-      if (f < fs[i]) {
-        xs[static_cast<std::ptrdiff_t>(i) * d + m.j] = c[m.j];  // the candidate is the current source but in dimension j
-        fs[i] = f;
-        tr[i] = 0;
-        sch[i] = now;
-        ch[static_cast<std::ptrdiff_t>(i) * d + m.j] = now;
-      } else {
-        ++tr[i];
-      }
+  // The candidate of move m into c, clamped onto the bounds (Karaboga's code).
+  auto build = [&](const Move& m, double* c) {
+    const double* xi = x.data() + static_cast<std::ptrdiff_t>(m.source) * d;
+    const double* xk = x.data() + static_cast<std::ptrdiff_t>(m.partner) * d;
+    if (paper) {
+      // x_new = x_old + r (x_old - x_r), every dimension (Djedili et al. Eq. 2)
+      for (int q = 0; q < d; ++q) c[q] = std::clamp(xi[q] + m.phi * (xi[q] - xk[q]), lo[q], hi[q]);
+    } else {
+      // v_ij = x_ij + phi_ij (x_ij - x_kj), v_iq = x_iq for q != j (K&B 2007, Eq. 2)
+      for (int q = 0; q < d; ++q) c[q] = xi[q];
+      c[m.j] = std::clamp(xi[m.j] + m.phi * (xi[m.j] - xk[m.j]), lo[m.j], hi[m.j]);
     }
   };
 
-  while (s.nextIteration()) {
-    // Employed bees: one per source.
-    for (int i = 0; i < sn; ++i) moves[static_cast<std::size_t>(i)] = draw(i);
-    visitAll(sn);
+  // For the window: the stamp of each source's and each (source, dimension)'s last change.
+  std::vector<std::uint32_t> changed(static_cast<std::size_t>(sn) * static_cast<std::size_t>(d), ~0u);
+  std::vector<std::uint32_t> source_changed(static_cast<std::size_t>(sn), ~0u);
+  kernels::EvaluationWindow window(s, sn, kernels::EvaluationWindow::Rebuild::each);
+  // One phase: every bee of `moves` visits in turn, with greedy selection between the candidate
+  // and its source (K&B 2007: memorise the better, else count a trial).
+  auto phase = [&]() {
+    window.run(
+        cand, sn, [&](int t) { build(moves[static_cast<std::size_t>(t)], cand.col(t).data()); },
+        [&](int t) {
+          const Move& m = moves[static_cast<std::size_t>(t)];
+          const std::uint32_t now = window.stamp();
+          if (source_changed[static_cast<std::size_t>(m.source)] == now) return true;
+          if (paper) return source_changed[static_cast<std::size_t>(m.partner)] == now;
+          return changed[static_cast<std::size_t>(m.partner) * d + m.j] == now;
+        },
+        [&](int t, double f) {
+          const Move& m = moves[static_cast<std::size_t>(t)];
+          const int i = m.source;
+          if (f < fx[i]) {  // f rather than fit: the same order, without 1 / (1 + f) rounding to 1
+            if (paper) {
+              x.col(i) = cand.col(t);
+            } else {
+              x(m.j, i) = cand(m.j, t);  // the candidate is the source but in dimension j
+              changed[static_cast<std::size_t>(i) * d + m.j] = window.stamp();
+            }
+            source_changed[static_cast<std::size_t>(i)] = window.stamp();
+            fx[i] = f;
+            trials[i] = 0;
+          } else {
+            ++trials[i];
+          }
+        });
+  };
 
-    // Onlookers: as many as sources, each picks one by roulette, p_i = fit_i / sum fit
-    // (Karaboga & Basturk 2007); the probabilities are fixed after the employed phase, as in
-    // Karaboga's code.
+  while (s.nextIteration()) {
+    // 1 - Employed bees phase: one bee per source.
+    for (int i = 0; i < sn; ++i) moves[static_cast<std::size_t>(i)] = draw(i);
+    phase();
+
+    // 2 - Onlooker bees phase: as many onlookers as sources, each picks source i with
+    // p_i = fit_i / sum_n fit_n (K&B 2007, Eq. 1), fixed after the employed phase as in
+    // Karaboga's code, and makes the same move.
     double total = 0.0;
     for (int i = 0; i < sn; ++i) {
       total += abcFitness(fx[i]);
@@ -130,8 +138,7 @@ void AbcSolver::search(detail::Search& s) const {
     for (int t = 0; t < sn; ++t) {
       int i = 0;
       if (total > 0.0) {
-        // The first i with cumulative[i] > r (or the last): cumulative is nondecreasing, so
-        // that is the number of earlier entries <= r, counted without a branch per entry.
+        // The first i with cumulative[i] > r (or the last), counted without a branch per entry.
         const double r = rng.uniform() * total;
         for (int k = 0; k < sn - 1; ++k) i += cumulative[k] <= r ? 1 : 0;
       } else {
@@ -139,15 +146,15 @@ void AbcSolver::search(detail::Search& s) const {
       }
       moves[static_cast<std::size_t>(t)] = draw(i);
     }
-    visitAll(sn);
+    phase();
 
-    // Scout: the most-tried source is abandoned once its trials reach `limit` (Karaboga's code
-    // tests trial >= limit) and replaced by a uniform random one.
+    // 3 - Scout bee phase: the most-tried source is abandoned once its trials reach `limit`
+    // (Karaboga's code tests trial >= limit) and replaced by a random one (Eq. 3).
     Eigen::Index worn;
     if (trials.maxCoeff(&worn) >= limit) {
-      s.randomPoint(v);
-      x.col(worn) = v;
-      fx[worn] = s.evaluate(v);
+      s.randomPoint(scout);
+      x.col(worn) = scout;
+      fx[worn] = s.evaluate(scout);
       trials[worn] = 0;
     }
   }

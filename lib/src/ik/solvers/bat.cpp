@@ -5,8 +5,10 @@
 #include <vector>
 
 #include "arcik/errors.hpp"
-#include "arcik/ik/search.hpp"
-#include "arcik/kinematics/fast_math.hpp"
+#include "arcik/ik/search_context.hpp"
+#include "ik/kernels/evaluation_window.hpp"
+#include "ik/kernels/fast_math.hpp"
+#include "ik/kernels/swarm_moves.hpp"
 
 namespace arcik {
 
@@ -20,120 +22,88 @@ void BatParams::validate() const {
   require(std::isfinite(gamma) && gamma > 0.0, "BatParams::gamma", "must be a finite number > 0");
   require(std::isfinite(walk_scale) && walk_scale > 0.0 && walk_scale <= 1.0, "BatParams::walk_scale",
           "must be in (0, 1] (a fraction of each variable's range)");
+  require(frequency == Frequency::yang || frequency == Frequency::paper, "BatParams::frequency",
+          "must be yang or paper");
 }
 
 BatSolver::BatSolver(BatParams params) : params_(params) { params_.validate(); }
 
-namespace {
-
-// Bat i's candidate and velocity in dimensions j.. (D = double or detail::Double2): as Yang's
-// loop, with selects for the random cases. On SSE2 lanes the selects are mask operations in the
-// vector registers; as scalar bit blends they moved every value to the integer registers and
-// back (about a tenth of BA's time).
-template <class D>
-ARCIK_INLINE void flyLanes(int j, double f, double step, bool walk, const double* xi, const double* vi,
-                           const double* ei, const double* best, const double* lo, const double* hi,
-                           const double* range, double* ci, double* vn) {
-  using detail::blend;
-  using detail::loadLanes;
-  const D xj = loadLanes<D>(xi + j), bj = loadLanes<D>(best + j), loj = loadLanes<D>(lo + j), hij = loadLanes<D>(hi + j);
-  const D vj = loadLanes<D>(vi + j) + (xj - bj) * f;
-  const D c = xj + vj;
-  // Absorbing walls (as PsoSolver): a flight leaving the box drops that velocity component.
-  // Yang's simplebounds keeps it; with f >= 0 the term (x_i - x*) f pushes away from x*, so a
-  // kept velocity grows until every flight lands on the same corner of the box.
-  detail::storeLanes(vn + j, blend((c < loj) | (c > hij), D{}, vj));
-  const D walked = bj + loadLanes<D>(ei + j) * step * loadLanes<D>(range + j);
-  // Yang's simplebounds: every candidate, flown or walked, is clamped into the box.
-  const D chosen = blend((D{} + static_cast<double>(walk)) != 0.0, walked, c);
-  detail::storeLanes(ci + j, detail::minOf(detail::maxOf(chosen, loj), hij));
-}
-
-}  // namespace
-
-void BatSolver::search(detail::Search& s) const {
+// Yang 2010, Fig. 1 (the pseudo-code), with the equations of section 3.1. Yang's loop is
+// sequential: bat i flies relative to the best x*, which the bats before it may have moved. Its
+// random draws do not depend on the outcomes (whether bat i walks depends only on its own pulse
+// rate, updated after its draws), so a time step's draws are made first, in Yang's order, and the
+// bats then visited in turn through an evaluation window (kernels/evaluation_window.hpp): the
+// sequential algorithm bit for bit, with the FK of several bats computed at once.
+void BatSolver::search(SearchContext& s) const {
+  const BatParams& p = params_;
   const int n = s.populationSize(), d = s.dim();
   auto& rng = s.rng();
-  const double* lo = s.lower().data();
-  const double* hi = s.upper().data();
-  const double* range = s.range().data();
+  // Initialise the bats x_i within the bounds, at rest (v_i = 0, Yang's code), with loudness
+  // A_i = A0 and pulse rate r_i = r0.
   Eigen::MatrixXd x;
   Eigen::VectorXd fx;
   s.initPopulation(x, fx, n);
-  Eigen::MatrixXd v = Eigen::MatrixXd::Zero(d, n);  // Yang's code starts at rest
-  Eigen::VectorXd loud = Eigen::VectorXd::Constant(n, params_.loudness);
-  Eigen::VectorXd pulse = Eigen::VectorXd::Constant(n, params_.pulse_rate);
+  Eigen::MatrixXd v = Eigen::MatrixXd::Zero(d, n);
+  Eigen::VectorXd loud = Eigen::VectorXd::Constant(n, p.loudness);
+  Eigen::VectorXd pulse = Eigen::VectorXd::Constant(n, p.pulse_rate);
+  // The current best x*.
   Eigen::Index b;
   fx.minCoeff(&b);
   Eigen::VectorXd best = x.col(b);
   double fbest = fx[b];
 
-  // Yang's loop is sequential: bat i flies relative to x*, which the bats before it may have
-  // moved. Its random draws do not depend on the outcomes (whether bat i walks depends only on
-  // its own pulse rate, updated after its draws), so an iteration's draws are made first, in
-  // Yang's order; then the candidates of the next `window` bats are built with the current x*
-  // and evaluated ahead in one batch (Search::evaluateAhead), and accepted in order until one of
-  // them improves x*: the later ones are then rebuilt with the new x*. The result is the
-  // sequential algorithm's (up to the FK's rounding); only the FK's cost changes. The window
-  // grows while x* holds and shrinks when it moves (improvements come in runs).
   Eigen::VectorXd freq(n), accept_u(n);
   // eps is read for every bat (a select drops it for those that fly), so it starts defined.
   Eigen::MatrixXd eps = Eigen::MatrixXd::Zero(d, n), cand(d, n), vnew(d, n);
   std::vector<char> walks(static_cast<std::size_t>(n));
-  int window = n;
+  kernels::EvaluationWindow window(s, n, kernels::EvaluationWindow::Rebuild::rest);
+  std::uint32_t best_moved = ~0u;  // the window stamp of x*'s last move
 
   while (s.nextIteration()) {
     const double t = s.iteration();
-    // <A>, the mean loudness at this time step (Yang 2010, Eq. 5).
-    const double step = loud.mean() * params_.walk_scale;
-    const double pulse_now = params_.pulse_rate * (1.0 - std::exp(-params_.gamma * t));
+    // The local walk's half-width: <A>, the mean loudness at this time step (Yang Eq. 5), times
+    // a fraction of each variable's range (BatParams::walk_scale).
+    const double step = loud.mean() * p.walk_scale;
+    // r_i^{t+1} = r_i^0 (1 - exp(-gamma t)), given to the bats that improve (Yang Eq. 6).
+    const double pulse_now = p.pulse_rate * (1.0 - std::exp(-p.gamma * t));
     for (int i = 0; i < n; ++i) {
-      freq[i] = params_.f_min + (params_.f_max - params_.f_min) * rng.uniform();
-      walks[static_cast<std::size_t>(i)] = rng.uniform() > pulse[i];
+      const double beta = rng.uniform();
+      if (p.frequency == BatParams::Frequency::yang)
+        freq[i] = p.f_min + (p.f_max - p.f_min) * beta;  // Yang Eq. 2
+      else
+        freq[i] = p.f_max * beta * (p.f_max - p.f_min);  // Djedili et al. Eq. 6 (gamma = beta)
+      walks[static_cast<std::size_t>(i)] = rng.uniform() > pulse[i];  // if (rand > r_i): walk
       if (walks[static_cast<std::size_t>(i)])
-        for (int j = 0; j < d; ++j) eps(j, i) = rng.uniform(-1.0, 1.0);
+        for (int j = 0; j < d; ++j) eps(j, i) = rng.uniform(-1.0, 1.0);  // eps in [-1, 1] (Eq. 5)
       accept_u[i] = rng.uniform();
     }
-    // Bat i's candidate (and velocity) with the current x*. Selects, not branches: whether a bat
-    // walks and whether a flight leaves the box are random, so branches on them were
-    // mispredicted often (issue 5); both arms are computed, the values are the branches' ones.
-    auto build = [&](int i) {
-      const bool walk = walks[static_cast<std::size_t>(i)] != 0;
-      const double f = freq[i];
-      const double* xi = x.data() + static_cast<std::ptrdiff_t>(i) * d;
-      const double* vi = v.data() + static_cast<std::ptrdiff_t>(i) * d;
-      const double* ei = eps.data() + static_cast<std::ptrdiff_t>(i) * d;
-      double* ci = cand.data() + static_cast<std::ptrdiff_t>(i) * d;
-      double* vn = vnew.data() + static_cast<std::ptrdiff_t>(i) * d;
-      int j = 0;
-      for (; j + 2 <= d; j += 2) flyLanes<detail::Double2>(j, f, step, walk, xi, vi, ei, best.data(), lo, hi, range, ci, vn);
-      if (j < d) flyLanes<double>(j, f, step, walk, xi, vi, ei, best.data(), lo, hi, range, ci, vn);
-    };
-    for (int first = 0; first < n;) {
-      const int m = std::min(window, n - first);
-      for (int i = first; i < first + m; ++i) build(i);
-      s.evaluateAhead(cand.middleCols(first, m));
-      int i = first;
-      bool moved = false;
-      while (i < first + m && !moved) {
-        const double f = s.accept(cand.col(i), i - first);
-        v.col(i) = vnew.col(i);
-        // Kept or not by selects (random outcome, as above).
-        const bool keep = (accept_u[i] < loud[i]) & (f < fx[i]);
-        for (int j = 0; j < d; ++j) x(j, i) = detail::select(keep, cand(j, i), x(j, i));
-        fx[i] = detail::select(keep, f, fx[i]);
-        loud[i] = detail::select(keep, loud[i] * params_.alpha, loud[i]);
-        pulse[i] = detail::select(keep, pulse_now, pulse[i]);
-        if (f < fbest) {
-          fbest = f;
-          best = cand.col(i);
-          moved = true;
-        }
-        ++i;
-      }
-      window = moved ? std::max(1, window / 2) : std::min(n, 2 * window);
-      first = i;
-    }
+    window.run(
+        cand, n,
+        // Bat i's candidate with the current x*: the flight v_i += (x_i - x*) f_i, x_i + v_i
+        // (Yang Eq. 3-4) or the walk x* + eps <A> (Eq. 5), clamped into the box.
+        [&](int i) {
+          const std::ptrdiff_t c = static_cast<std::ptrdiff_t>(i) * d;
+          kernels::batMove(d, freq[i], step, walks[static_cast<std::size_t>(i)] != 0, x.data() + c, v.data() + c,
+                           eps.data() + c, best.data(), s.lower().data(), s.upper().data(), s.range().data(),
+                           cand.data() + c, vnew.data() + c);
+        },
+        [&](int) { return best_moved == window.stamp(); },  // every candidate reads x*
+        [&](int i, double f) {
+          v.col(i) = vnew.col(i);
+          // if (rand < A_i and f(x_new) < f(x_i)): accept, A_i = alpha A_i, r_i as above
+          // (Yang Eq. 6). Selects: the outcome is random (see kernels/swarm_moves.hpp).
+          const bool keep = (accept_u[i] < loud[i]) & (f < fx[i]);
+          for (int j = 0; j < d; ++j) x(j, i) = detail::select(keep, cand(j, i), x(j, i));
+          fx[i] = detail::select(keep, f, fx[i]);
+          loud[i] = detail::select(keep, loud[i] * p.alpha, loud[i]);
+          pulse[i] = detail::select(keep, pulse_now, pulse[i]);
+          // x* is the best candidate so far, kept by its bat or not (Yang's code).
+          if (f < fbest) {
+            fbest = f;
+            best = cand.col(i);
+            best_moved = window.stamp();
+          }
+        });
   }
 }
 

@@ -10,7 +10,7 @@
 
 #include "arcik/errors.hpp"
 #include "arcik/ik/search.hpp"
-#include "arcik/kinematics/fast_math.hpp"
+#include "ik/kernels/fast_math.hpp"
 
 // The 4-lane kernels are always inlined into the AVX2 clone (see fast_math.hpp), so GCC's note
 // on the ABI of 32-byte vectors in a baseline build does not apply.

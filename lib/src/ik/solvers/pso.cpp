@@ -2,11 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstring>
 
 #include "arcik/errors.hpp"
-#include "arcik/ik/search.hpp"
-#include "arcik/kinematics/fast_math.hpp"
+#include "arcik/ik/search_context.hpp"
+#include "ik/kernels/swarm_moves.hpp"
+#include "ik/solvers/pso_swarm.hpp"
 
 namespace arcik {
 
@@ -21,16 +21,19 @@ void PsoParams::validate() const {
 
 PsoSolver::PsoSolver(PsoParams params) : params_(params) { params_.validate(); }
 
-void PsoSolver::search(detail::Search& s) const {
-  detail::Swarm swarm(s, params_);
+void PsoSolver::search(SearchContext& s) const {
+  detail::Swarm swarm(s, params_);  // initialisation
   while (s.nextIteration()) swarm.step();
 }
 
 namespace detail {
 
-Swarm::Swarm(Search& s, const PsoParams& params) : s_(s), p_(params) {
+Swarm::Swarm(SearchContext& s, const PsoParams& params)
+    : s_(s), p_(params), window_(s, s.populationSize(), kernels::EvaluationWindow::Rebuild::rest) {
   const int n = s.populationSize(), d = s.dim();
   auto& rng = s.rng();
+  // Positions uniform within the bounds, velocities uniform within +-vmax (Eberhart & Shi 2000),
+  // p_i = x_i, g = the best p_i.
   s.initPopulation(x_, fx_, n);
   vmax_ = p_.max_velocity * s.range();
   v_.resize(d, n);
@@ -41,7 +44,26 @@ Swarm::Swarm(Search& s, const PsoParams& params) : s_(s), p_(params) {
   Eigen::Index g;
   fgbest_ = fpbest_.minCoeff(&g);
   gbest_ = pbest_.col(g);
-  window_ = n;
+}
+
+void Swarm::move(int i) {
+  // v_i = w v_i + c1 r1 (p_i - x_i) + c2 r2 (g - x_i)   (paper Eq. 9; w: Shi & Eberhart 1998)
+  // x_i = x_i + v_i                                      (paper Eq. 10)
+  const std::ptrdiff_t c = static_cast<std::ptrdiff_t>(i) * s_.dim();
+  kernels::psoMove(s_.dim(), p_.inertia, x_.data() + c, v_.data() + c, pbest_.data() + c, gbest_.data(),
+                   pulls_.data() + c, social_pulls_.data() + c, vmax_.data(), s_.lower().data(), s_.upper().data(),
+                   xnext_.data() + c, vnext_.data() + c);
+}
+
+bool Swarm::update(int i, double f) {
+  fx_[i] = f;
+  if (!(f < fpbest_[i])) return false;
+  fpbest_[i] = f;  // p_i = x_i
+  pbest_.col(i) = xnext_.col(i);
+  if (!(f < fgbest_)) return false;
+  fgbest_ = f;  // g = p_i
+  gbest_ = xnext_.col(i);
+  return true;
 }
 
 void Swarm::step() {
@@ -63,109 +85,24 @@ void Swarm::step() {
     pulls_[k] = c1 * r1;
     social_pulls_[k] = c2 * r2;
   }
-  if (p_.synchronous)
-    stepSynchronous();
-  else
-    stepAsynchronous();
-}
-
-namespace {
-
-// Eq. 9-10 for the dimensions j..j+lanes-1 of one particle (D = double or Double2).
-template <class D>
-ARCIK_INLINE void moveLanes(int j, double w, const double* x, const double* v, const double* pb, const double* g,
-                            const double* a, const double* b, const double* vmax, const double* lo, const double* hi,
-                            double* xn, double* vn) {
-  const D xj = loadLanes<D>(x + j), vm = loadLanes<D>(vmax + j);
-  D vj = w * loadLanes<D>(v + j) + loadLanes<D>(a + j) * (loadLanes<D>(pb + j) - xj) +
-         loadLanes<D>(b + j) * (loadLanes<D>(g + j) - xj);
-  vj = minOf(maxOf(vj, D{} - vm), vm);
-  const D free = xj + vj;  // Eq. 10
-  // Absorbing walls: stop at the bound and drop the velocity (blends, not branches: which
-  // particles touch a wall is random, so branches would be mispredicted).
-  const D clamped = minOf(maxOf(free, loadLanes<D>(lo + j)), loadLanes<D>(hi + j));
-  storeLanes(vn + j, blend(clamped == free, vj, D{}));
-  storeLanes(xn + j, clamped);
-}
-
-}  // namespace
-
-void Swarm::move(int first, int m) {
-  // Raw pointers, local coefficients and pairs of dimensions at once (SSE2): through Eigen the
-  // compiler reloads every coefficient for each dimension (possible aliasing) and does not
-  // vectorise; this loop was a quarter of a solve.
-  const int d = s_.dim();
-  const double w = p_.inertia;
-  const double* lo = s_.lower().data();
-  const double* hi = s_.upper().data();
-  const double* vmax = vmax_.data();
-  const double* g = gbest_.data();
-  for (int i = first; i < first + m; ++i) {
-    const std::ptrdiff_t c = static_cast<std::ptrdiff_t>(i) * d;
-    const double *x = x_.data() + c, *v = v_.data() + c, *pb = pbest_.data() + c;
-    const double *a = pulls_.data() + c, *b = social_pulls_.data() + c;
-    double *xn = xnext_.data() + c, *vn = vnext_.data() + c;
-    int j = 0;
-    for (; j + 2 <= d; j += 2) moveLanes<Double2>(j, w, x, v, pb, g, a, b, vmax, lo, hi, xn, vn);
-    if (j < d) moveLanes<double>(j, w, x, v, pb, g, a, b, vmax, lo, hi, xn, vn);
-  }
-}
-
-void Swarm::stepSynchronous() {
-  // Every particle moves with the bests of the previous iteration, then the whole swarm is
-  // evaluated in one batch.
-  move(0, size());
-  x_.swap(xnext_);
-  v_.swap(vnext_);
-  s_.evaluateBatch(x_, fx_);
-  for (int i = 0; i < size(); ++i) {
-    const double f = fx_[i];
-    if (f < fpbest_[i]) {
-      fpbest_[i] = f;
-      pbest_.col(i) = x_.col(i);
-      if (f < fgbest_) {
-        fgbest_ = f;
-        gbest_ = x_.col(i);
-      }
-    }
-  }
-}
-
-void Swarm::stepAsynchronous() {
-  // Kennedy & Eberhart's loop (and pagmo's pso with gbest): particle i moves with the global
-  // best as the particles before it left it, is evaluated, and may move it. A particle's move
-  // reads only its own state and the global best, so the moves of the next `window_`
-  // particles are made with the current global best, their FK computed ahead in one batch
-  // (Search::evaluateAhead) and accepted in order until one improves the global best: the
-  // later moves are then stale and are made again (same draws) from the new best. Accepting
-  // counts and tracks exactly as evaluate() would, so the result is the sequential loop's; only
-  // the FK's cost changes. The window halves when the best moved inside it (improvements come
-  // in runs, early on) and doubles while it holds.
   const int n = size();
-  for (int first = 0; first < n;) {
-    const int m = std::min(window_, n - first);
-    move(first, m);
-    s_.evaluateAhead(xnext_.middleCols(first, m));
-    int i = first;
-    bool stale = false;
-    while (i < first + m && !stale) {
-      const double f = s_.accept(xnext_.col(i), i - first);
-      fx_[i] = f;
-      if (f < fpbest_[i]) {
-        fpbest_[i] = f;
-        pbest_.col(i) = xnext_.col(i);
-        if (f < fgbest_) {
-          fgbest_ = f;
-          gbest_ = xnext_.col(i);
-          stale = i + 1 < first + m;  // later moves of this batch used the old best
-        }
-      }
-      ++i;
-    }
-    window_ = stale ? std::max(1, window_ / 2) : std::min(n, 2 * window_);
-    first = i;
+  if (p_.synchronous) {
+    // Every particle moves with the bests of the previous iteration; the swarm is then
+    // evaluated as one batch.
+    for (int i = 0; i < n; ++i) move(i);
+    s_.evaluateBatch(xnext_, fx_);
+    for (int i = 0; i < n; ++i) update(i, fx_[i]);
+  } else {
+    // Kennedy & Eberhart's loop (and pagmo's gbest): particle i moves with the global best as
+    // the particles before it left it, is evaluated, and may move it. Through an evaluation
+    // window: a move reads only its own particle and g, so it is stale once g moved.
+    window_.run(
+        xnext_, n, [&](int i) { move(i); }, [&](int) { return gbest_moved_ == window_.stamp(); },
+        [&](int i, double f) {
+          if (update(i, f)) gbest_moved_ = window_.stamp();
+        });
   }
-  // Particle i's state is read only by its own moves: the accepted moves are the new state.
+  // Particle i's state is read only by its own moves: the moves made are the new state.
   x_.swap(xnext_);
   v_.swap(vnext_);
 }

@@ -2,6 +2,7 @@
 
 #include "arcik/errors.hpp"
 #include "arcik/ik/search.hpp"
+#include "ik/solvers/pso_swarm.hpp"
 
 namespace arcik {
 

@@ -1,6 +1,7 @@
 #pragma once
 // Bat algorithm: Yang 2010, "A new metaheuristic bat-inspired algorithm" (NICSO 2010),
-// Eq. 2-6. The frequency is Yang's Eq. 2, not Djedili et al.'s Eq. 6 (garbled in that paper).
+// Eq. 2-6. The frequency is Yang's Eq. 2 by default; BatParams::frequency = paper gives the
+// literal Eq. 6 of Djedili et al. (see docs/solvers.md).
 //
 // Per bat i and iteration t:
 //   f_i = f_min + (f_max - f_min) beta, beta ~ U[0, 1]                 (Yang Eq. 2)
@@ -33,6 +34,10 @@ struct BatParams {
   // shrinking as the bats' loudness decays. Smaller steps get stuck in local minima more often,
   // larger ones stall above 0.5 mm (measured on the paper's target, 1000 seeds).
   double walk_scale = 0.01;
+  enum class Frequency { yang, paper };
+  // yang: f = f_min + (f_max - f_min) beta, beta in [0, 1] (Yang 2010, Eq. 2);
+  // paper: Eq. 6 of Djedili et al., f = f_max gamma (f_max - f_min), gamma in [0, 1].
+  Frequency frequency = Frequency::yang;
 
   void validate() const;
 };
@@ -45,7 +50,7 @@ class BatSolver final : public Solver {
   const BatParams& params() const { return params_; }
 
  protected:
-  void search(detail::Search& s) const override;
+  void search(SearchContext& s) const override;
 
  private:
   BatParams params_;

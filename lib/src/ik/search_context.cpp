@@ -1,4 +1,4 @@
-#include "arcik/ik/search.hpp"
+#include "arcik/ik/search_context.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -6,9 +6,9 @@
 
 #include "arcik/errors.hpp"
 
-namespace arcik::detail {
+namespace arcik {
 
-Search::Search(const IkProblem& problem, const SolveOptions& options)
+SearchContext::SearchContext(const IkProblem& problem, const SolveOptions& options)
     : problem_(problem),
       options_(options),
       ws_(problem.makeWorkspace()),
@@ -23,14 +23,13 @@ Search::Search(const IkProblem& problem, const SolveOptions& options)
   // ends the search (INT_MAX would reserve 17 GB); past the cap the history grows per iteration.
   history_.reserve(std::min<std::size_t>(static_cast<std::size_t>(options.iterations) + 1, std::size_t{1} << 16));
   batch_error_sq_.resize(options.population);
-  ahead_q_.resize(lower_.size());
 }
 
-double Search::elapsedMs() const {
+double SearchContext::elapsedMs() const {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start_).count();
 }
 
-bool Search::budgetCheck() {
+bool SearchContext::budgetCheck() {
   if (stop_ != Stop::None) return false;
   if (options_.max_evaluations > 0 && evaluations_ >= options_.max_evaluations) {
     stop_ = Stop::Evaluations;
@@ -41,7 +40,7 @@ bool Search::budgetCheck() {
   return true;
 }
 
-bool Search::poll() {
+bool SearchContext::poll() {
   if (stopRequested()) stop_ = Stop::Requested;
   // The clock: with a time limit at every poll; without, while polls are closer than
   // kMaxPollInterval and every kUntimedPolls-th poll otherwise (to see evaluations get slower).
@@ -67,14 +66,14 @@ bool Search::poll() {
   return stop_ == Stop::None;
 }
 
-void Search::scheduleCheck() {
+void SearchContext::scheduleCheck() {
   next_check_ = next_poll_;
   if (options_.max_evaluations > 0) next_check_ = std::min(next_check_, options_.max_evaluations);
 }
 
-bool Search::keepGoing() { return stop_ == Stop::None && poll(); }
+bool SearchContext::keepGoing() { return stop_ == Stop::None && poll(); }
 
-double Search::evaluate(const Eigen::VectorXd& q) {
+double SearchContext::evaluate(const Eigen::VectorXd& q) {
   if (!budgetLeft()) return std::numeric_limits<double>::infinity();
   double e2;
   const double f = problem_.objective(q, ws_, &e2);
@@ -83,7 +82,7 @@ double Search::evaluate(const Eigen::VectorXd& q) {
   return f;
 }
 
-void Search::evaluateBatch(const Eigen::Ref<const Eigen::MatrixXd>& x, Eigen::Ref<Eigen::VectorXd> f) {
+void SearchContext::evaluateBatch(const Eigen::Ref<const Eigen::MatrixXd>& x, Eigen::Ref<Eigen::VectorXd> f) {
   const Eigen::Index n = x.cols();
   if (f.size() != n) throw ParameterError("f", "needs one entry per column of the batch");
   f.setConstant(std::numeric_limits<double>::infinity());
@@ -136,28 +135,7 @@ void Search::evaluateBatch(const Eigen::Ref<const Eigen::MatrixXd>& x, Eigen::Re
   }
 }
 
-void Search::evaluateAhead(const Eigen::Ref<const Eigen::MatrixXd>& x) {
-  const Eigen::Index n = x.cols();
-  if (ahead_f_.size() < n) {
-    ahead_f_.resize(n);
-    ahead_error_sq_.resize(n);
-    ahead_tips_.resize(3, n);
-  }
-  if (stop_ != Stop::None) return;  // accept() returns +infinity without reading anything
-  problem_.positionObjectives(x, ws_, ahead_f_.head(n), ahead_error_sq_.head(n));
-  // Kept apart: the terms evaluated by accept() may share the workspace's tips.
-  if (!problem_.terms().empty()) ahead_tips_.leftCols(n) = ws_.tips.leftCols(n);
-}
-
-double Search::acceptWithTerms(const Eigen::Ref<const Eigen::VectorXd>& q, Eigen::Index column) {
-  ahead_q_ = q;
-  const double f = ahead_f_[column] + problem_.termsObjective(ahead_q_, ahead_tips_.col(column), ws_);
-  ++evaluations_;
-  noteCandidate(q, f, ahead_error_sq_[column]);
-  return f;
-}
-
-bool Search::residualsAndJacobian(const Eigen::VectorXd& q, Eigen::VectorXd& r, Eigen::MatrixXd& jac) {
+bool SearchContext::residualsAndJacobian(const Eigen::VectorXd& q, Eigen::VectorXd& r, Eigen::MatrixXd& jac) {
   if (!budgetLeft()) return false;
   const int m = problem_.numResiduals(), n = dim();
   if (r.size() != m) r.resize(m);
@@ -194,12 +172,12 @@ bool Search::residualsAndJacobian(const Eigen::VectorXd& q, Eigen::VectorXd& r, 
   return complete;
 }
 
-bool Search::converged() {
+bool SearchContext::converged() {
   if (best_converged_ < 0) best_converged_ = checkConverged() ? 1 : 0;
   return best_converged_ == 1;
 }
 
-void Search::noteBest(const Eigen::Ref<const Eigen::VectorXd>& q, double f, double e2) {
+void SearchContext::noteBest(const Eigen::Ref<const Eigen::VectorXd>& q, double f, double e2) {
   best_objective_ = f;
   best_error_sq_ = e2;
   best_ = q;
@@ -207,7 +185,7 @@ void Search::noteBest(const Eigen::Ref<const Eigen::VectorXd>& q, double f, doub
   if (options_.stop_at_tolerance && converged()) stop_ = Stop::Converged;
 }
 
-bool Search::checkConverged() {
+bool SearchContext::checkConverged() {
   const double tol = options_.tolerance_mm;
   if (!(best_error_sq_ <= tol * tol)) return false;
   if (problem_.terms().empty()) return true;
@@ -221,11 +199,11 @@ bool Search::checkConverged() {
   return true;
 }
 
-void Search::randomPoint(Eigen::Ref<Eigen::VectorXd> out) {
+void SearchContext::randomPoint(Eigen::Ref<Eigen::VectorXd> out) {
   for (int j = 0; j < dim(); ++j) out[j] = lower_[j] + range_[j] * rng_.uniform();
 }
 
-void Search::initPopulation(Eigen::MatrixXd& population, Eigen::VectorXd& fitness, int n) {
+void SearchContext::initPopulation(Eigen::MatrixXd& population, Eigen::VectorXd& fitness, int n) {
   population.resize(dim(), n);
   fitness.resize(n);
   for (int i = 0; i < n; ++i) {
@@ -237,7 +215,7 @@ void Search::initPopulation(Eigen::MatrixXd& population, Eigen::VectorXd& fitnes
   evaluateBatch(population, fitness);
 }
 
-bool Search::nextIteration() {
+bool SearchContext::nextIteration() {
   ++iteration_;
   history_.push_back(best_objective_);
   open_ = false;
@@ -259,7 +237,7 @@ bool Search::nextIteration() {
   return open_;
 }
 
-SolveResult Search::finish(const std::string& solver_name) {
+SolveResult SearchContext::finish(const std::string& solver_name) {
   SolveResult r;
   r.solver = solver_name;
   r.theta = best_;
@@ -308,4 +286,4 @@ SolveResult Search::finish(const std::string& solver_name) {
   return r;
 }
 
-}  // namespace arcik::detail
+}  // namespace arcik
