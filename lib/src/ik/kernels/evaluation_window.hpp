@@ -46,8 +46,10 @@ class EvaluationWindow {
   //   for t in [0, n): build(t) writes candidate t into cand.col(t); f = evaluate it; visit(t, f)
   // with the FK computed ahead. stale(t) says whether candidate t, built at the window's start,
   // may differ from what build(t) would give now. cand has at least n columns.
+  // Always inlined: the algorithm's lambdas then work on its locals.
   template <class Build, class Stale, class Visit>
-  void run(Eigen::MatrixXd& cand, int n, Build&& build, Stale&& stale, Visit&& visit) {
+  inline __attribute__((always_inline)) void run(Eigen::MatrixXd& cand, int n, Build&& build, Stale&& stale,
+                                                 Visit&& visit) {
     for (int first = 0; first < n;) {
       const int m = std::min(window_, n - first);
       for (int t = first; t < first + m; ++t) build(t);

@@ -73,10 +73,27 @@ void AbcSolver::search(SearchContext& s) const {
     if (m.partner >= i) ++m.partner;
     return m;
   };
-  // The candidate of move m into c, clamped onto the bounds (Karaboga's code).
-  auto build = [&](const Move& m, double* c) {
-    const double* xi = x.data() + static_cast<std::ptrdiff_t>(m.source) * d;
-    const double* xk = x.data() + static_cast<std::ptrdiff_t>(m.partner) * d;
+
+  // For the window: the stamp of each source's and each (source, dimension)'s last change.
+  std::vector<std::uint32_t> changed(static_cast<std::size_t>(sn) * static_cast<std::size_t>(d), ~0u);
+  std::vector<std::uint32_t> source_changed(static_cast<std::size_t>(sn), ~0u);
+  kernels::EvaluationWindow window(s, sn, kernels::EvaluationWindow::Rebuild::each);
+  // The visits below work on raw pointers and sizes copied into the lambdas: through references
+  // every store into a source could alias them, and they were reloaded at each visit.
+  double* const xs = x.data();
+  double* const fs = fx.data();
+  double* const cs = cand.data();
+  int* const tr = trials.data();
+  std::uint32_t* const ch = changed.data();
+  std::uint32_t* const sch = source_changed.data();
+  const Move* const ms = moves.data();
+  const kernels::EvaluationWindow* const w = &window;
+  // The candidate of visit t, clamped onto the bounds (Karaboga's code).
+  auto build = [=](int t) {
+    const Move m = ms[t];
+    const double* xi = xs + static_cast<std::ptrdiff_t>(m.source) * d;
+    const double* xk = xs + static_cast<std::ptrdiff_t>(m.partner) * d;
+    double* c = cs + static_cast<std::ptrdiff_t>(t) * d;
     if (paper) {
       // x_new = x_old + r (x_old - x_r), every dimension (Djedili et al. Eq. 2)
       for (int q = 0; q < d; ++q) c[q] = std::clamp(xi[q] + m.phi * (xi[q] - xk[q]), lo[q], hi[q]);
@@ -86,41 +103,37 @@ void AbcSolver::search(SearchContext& s) const {
       c[m.j] = std::clamp(xi[m.j] + m.phi * (xi[m.j] - xk[m.j]), lo[m.j], hi[m.j]);
     }
   };
-
-  // For the window: the stamp of each source's and each (source, dimension)'s last change.
-  std::vector<std::uint32_t> changed(static_cast<std::size_t>(sn) * static_cast<std::size_t>(d), ~0u);
-  std::vector<std::uint32_t> source_changed(static_cast<std::size_t>(sn), ~0u);
-  kernels::EvaluationWindow window(s, sn, kernels::EvaluationWindow::Rebuild::each);
-  // One phase: every bee of `moves` visits in turn, with greedy selection between the candidate
-  // and its source (K&B 2007: memorise the better, else count a trial).
-  auto phase = [&]() {
-    window.run(
-        cand, sn, [&](int t) { build(moves[static_cast<std::size_t>(t)], cand.col(t).data()); },
-        [&](int t) {
-          const Move& m = moves[static_cast<std::size_t>(t)];
-          const std::uint32_t now = window.stamp();
-          if (source_changed[static_cast<std::size_t>(m.source)] == now) return true;
-          if (paper) return source_changed[static_cast<std::size_t>(m.partner)] == now;
-          return changed[static_cast<std::size_t>(m.partner) * d + m.j] == now;
-        },
-        [&](int t, double f) {
-          const Move& m = moves[static_cast<std::size_t>(t)];
-          const int i = m.source;
-          if (f < fx[i]) {  // f rather than fit: the same order, without 1 / (1 + f) rounding to 1
-            if (paper) {
-              x.col(i) = cand.col(t);
-            } else {
-              x(m.j, i) = cand(m.j, t);  // the candidate is the source but in dimension j
-              changed[static_cast<std::size_t>(i) * d + m.j] = window.stamp();
-            }
-            source_changed[static_cast<std::size_t>(i)] = window.stamp();
-            fx[i] = f;
-            trials[i] = 0;
-          } else {
-            ++trials[i];
-          }
-        });
+  // Whether a visit's source, or what it reads of its partner, changed earlier in the phase.
+  auto stale = [=](int t) {
+    const Move m = ms[t];
+    const std::uint32_t now = w->stamp();
+    if (sch[m.source] == now) return true;
+    return paper ? sch[m.partner] == now : ch[static_cast<std::ptrdiff_t>(m.partner) * d + m.j] == now;
   };
+  // Greedy selection between the candidate and its source (K&B 2007: memorise the better, else
+  // count a trial). f rather than fit: the same order, without 1 / (1 + f) rounding to 1.
+  auto greedy = [=](int t, double f) {
+    const Move m = ms[t];
+    const int i = m.source;
+    if (f < fs[i]) {
+      const std::uint32_t now = w->stamp();
+      double* xi = xs + static_cast<std::ptrdiff_t>(i) * d;
+      const double* c = cs + static_cast<std::ptrdiff_t>(t) * d;
+      if (paper) {
+        for (int q = 0; q < d; ++q) xi[q] = c[q];
+      } else {
+        xi[m.j] = c[m.j];  // the candidate is the source but in dimension j
+        ch[static_cast<std::ptrdiff_t>(i) * d + m.j] = now;
+      }
+      sch[i] = now;
+      fs[i] = f;
+      tr[i] = 0;
+    } else {
+      ++tr[i];
+    }
+  };
+  // One phase: every bee of `moves` visits in turn.
+  auto phase = [&]() { window.run(cand, sn, build, stale, greedy); };
 
   while (s.nextIteration()) {
     // 1 - Employed bees phase: one bee per source.

@@ -38,6 +38,7 @@ void BatSolver::search(SearchContext& s) const {
   const BatParams& p = params_;
   const int n = s.populationSize(), d = s.dim();
   auto& rng = s.rng();
+  const double *lo = s.lower().data(), *hi = s.upper().data(), *range = s.range().data();
   // Initialise the bats x_i within the bounds, at rest (v_i = 0, Yang's code), with loudness
   // A_i = A0 and pulse rate r_i = r0.
   Eigen::MatrixXd x;
@@ -77,16 +78,16 @@ void BatSolver::search(SearchContext& s) const {
         for (int j = 0; j < d; ++j) eps(j, i) = rng.uniform(-1.0, 1.0);  // eps in [-1, 1] (Eq. 5)
       accept_u[i] = rng.uniform();
     }
+    // Bat i's candidate with the current x*: the flight v_i += (x_i - x*) f_i, x_i + v_i
+    // (Yang Eq. 3-4) or the walk x* + eps <A> (Eq. 5), clamped into the box. (Raw pointers
+    // copied into the lambda: through references every store could alias them.)
+    auto fly = [=, xs = x.data(), vs = v.data(), es = eps.data(), bs = best.data(), cs = cand.data(),
+                vns = vnew.data(), fs = freq.data(), ws = walks.data()](int i) {
+      const std::ptrdiff_t c = static_cast<std::ptrdiff_t>(i) * d;
+      kernels::batMove(d, fs[i], step, ws[i] != 0, xs + c, vs + c, es + c, bs, lo, hi, range, cs + c, vns + c);
+    };
     window.run(
-        cand, n,
-        // Bat i's candidate with the current x*: the flight v_i += (x_i - x*) f_i, x_i + v_i
-        // (Yang Eq. 3-4) or the walk x* + eps <A> (Eq. 5), clamped into the box.
-        [&](int i) {
-          const std::ptrdiff_t c = static_cast<std::ptrdiff_t>(i) * d;
-          kernels::batMove(d, freq[i], step, walks[static_cast<std::size_t>(i)] != 0, x.data() + c, v.data() + c,
-                           eps.data() + c, best.data(), s.lower().data(), s.upper().data(), s.range().data(),
-                           cand.data() + c, vnew.data() + c);
-        },
+        cand, n, fly,
         [&](int) { return best_moved == window.stamp(); },  // every candidate reads x*
         [&](int i, double f) {
           v.col(i) = vnew.col(i);

@@ -46,16 +46,7 @@ Swarm::Swarm(SearchContext& s, const PsoParams& params)
   gbest_ = pbest_.col(g);
 }
 
-void Swarm::move(int i) {
-  // v_i = w v_i + c1 r1 (p_i - x_i) + c2 r2 (g - x_i)   (paper Eq. 9; w: Shi & Eberhart 1998)
-  // x_i = x_i + v_i                                      (paper Eq. 10)
-  const std::ptrdiff_t c = static_cast<std::ptrdiff_t>(i) * s_.dim();
-  kernels::psoMove(s_.dim(), p_.inertia, x_.data() + c, v_.data() + c, pbest_.data() + c, gbest_.data(),
-                   pulls_.data() + c, social_pulls_.data() + c, vmax_.data(), s_.lower().data(), s_.upper().data(),
-                   xnext_.data() + c, vnext_.data() + c);
-}
-
-bool Swarm::update(int i, double f) {
+inline bool Swarm::update(int i, double f) {
   fx_[i] = f;
   if (!(f < fpbest_[i])) return false;
   fpbest_[i] = f;  // p_i = x_i
@@ -85,7 +76,20 @@ void Swarm::step() {
     pulls_[k] = c1 * r1;
     social_pulls_[k] = c2 * r2;
   }
-  const int n = size();
+  // Particle i's move with the current global best g, into xnext_ and vnext_ (raw pointers and
+  // sizes copied into the lambda: through members every store could alias them):
+  //   v_i = w v_i + c1 r1 (p_i - x_i) + c2 r2 (g - x_i)   (paper Eq. 9; w: Shi & Eberhart 1998)
+  //   x_i = x_i + v_i                                      (paper Eq. 10)
+  const int n = size(), d = s_.dim();
+  const double w = p_.inertia;
+  const double *x = x_.data(), *v = v_.data(), *pb = pbest_.data(), *g = gbest_.data();
+  const double *a = pulls_.data(), *b = social_pulls_.data(), *vmax = vmax_.data();
+  const double *lo = s_.lower().data(), *hi = s_.upper().data();
+  double *xn = xnext_.data(), *vn = vnext_.data();
+  auto move = [=](int i) {
+    const std::ptrdiff_t c = static_cast<std::ptrdiff_t>(i) * d;
+    kernels::psoMove(d, w, x + c, v + c, pb + c, g, a + c, b + c, vmax, lo, hi, xn + c, vn + c);
+  };
   if (p_.synchronous) {
     // Every particle moves with the bests of the previous iteration; the swarm is then
     // evaluated as one batch.
@@ -97,7 +101,7 @@ void Swarm::step() {
     // the particles before it left it, is evaluated, and may move it. Through an evaluation
     // window: a move reads only its own particle and g, so it is stale once g moved.
     window_.run(
-        xnext_, n, [&](int i) { move(i); }, [&](int) { return gbest_moved_ == window_.stamp(); },
+        xnext_, n, move, [&](int) { return gbest_moved_ == window_.stamp(); },
         [&](int i, double f) {
           if (update(i, f)) gbest_moved_ = window_.stamp();
         });

@@ -27,8 +27,6 @@ class Swarm {
   Eigen::VectorXd personalBest(int i) const { return pbest_.col(i); }
 
  private:
-  // Eq. 9-10 for particle i with the current global best, into xnext_ and vnext_.
-  void move(int i);
   // The personal and global bests after particle i reached xnext_(i) with objective f; returns
   // whether the global best moved.
   bool update(int i, double f);
