@@ -50,30 +50,10 @@ class EvaluationWindow {
   template <class Build, class Stale, class Visit>
   inline __attribute__((always_inline)) void run(Eigen::MatrixXd& cand, int n, Build&& build, Stale&& stale,
                                                  Visit&& visit) {
-    for (int first = 0; first < n;) {
-      const int m = std::min(window_, n - first);
-      for (int t = first; t < first + m; ++t) build(t);
-      evaluateAhead(cand.middleCols(first, m));
-      ++stamp_;
-      int t = first;
-      bool broke = false;
-      for (; t < first + m; ++t) {
-        double f;
-        if (!stale(t)) {
-          f = accept(cand.col(t).data(), t - first);
-        } else if (rebuild_ == Rebuild::rest) {
-          broke = true;
-          break;
-        } else {
-          build(t);
-          single_ = cand.col(t);
-          f = s_.evaluate(single_);
-        }
-        visit(t, f);
-      }
-      window_ = broke ? std::max(1, window_ / 2) : std::min(capacity_, 2 * window_);
-      first = t;
-    }
+    if (rebuild_ == Rebuild::each)
+      runWith<Rebuild::each>(cand, n, build, stale, visit);
+    else
+      runWith<Rebuild::rest>(cand, n, build, stale, visit);
   }
 
   // The two steps of run(), for other schedules. evaluateAhead: the tips and position errors of
@@ -94,6 +74,36 @@ class EvaluationWindow {
   double accept(const Eigen::Ref<const Eigen::VectorXd>& q, Eigen::Index column) { return accept(q.data(), column); }
 
  private:
+  template <Rebuild R, class Build, class Stale, class Visit>
+  inline __attribute__((always_inline)) void runWith(Eigen::MatrixXd& cand, int n, Build& build, Stale& stale,
+                                                     Visit& visit) {
+    for (int first = 0; first < n;) {
+      const int m = std::min(window_, n - first);
+      for (int t = first; t < first + m; ++t) build(t);
+      evaluateAhead(cand.middleCols(first, m));
+      ++stamp_;
+      double* const c0 = cand.data();
+      const Eigen::Index rows = cand.rows();
+      int t = first;
+      bool broke = false;
+      for (; t < first + m; ++t) {
+        double f;
+        if (!stale(t)) {
+          f = accept(c0 + t * rows, t - first);
+        } else if (R == Rebuild::rest) {
+          broke = true;
+          break;
+        } else {
+          build(t);
+          single_ = cand.col(t);
+          f = s_.evaluate(single_);
+        }
+        visit(t, f);
+      }
+      if (R == Rebuild::rest) window_ = broke ? std::max(1, window_ / 2) : std::min(capacity_, 2 * window_);
+      first = t;
+    }
+  }
   double acceptWithTerms(const double* q, Eigen::Index column);
 
   SearchContext& s_;

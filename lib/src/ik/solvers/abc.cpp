@@ -62,16 +62,17 @@ void AbcSolver::search(SearchContext& s) const {
 
   // The move of a bee at source i: k uniform over the other sources.
   auto draw = [&](int i) {
-    Move m{i, 0, 0, 0.0};
+    int j = 0, k;
+    double phi;
     if (paper) {
-      m.partner = rng.index(sn - 1);
-      m.phi = rng.uniform();  // r in [0, 1]
+      k = rng.index(sn - 1);
+      phi = rng.uniform();  // r in [0, 1]
     } else {
-      rng.indexPair(d, sn - 1, m.j, m.partner);
-      m.phi = rng.uniform(-1.0, 1.0);  // phi in [-1, 1]
+      rng.indexPair(d, sn - 1, j, k);
+      phi = rng.uniform(-1.0, 1.0);  // phi in [-1, 1]
     }
-    if (m.partner >= i) ++m.partner;
-    return m;
+    if (k >= i) ++k;
+    return Move{i, j, k, phi};  // built whole: no partial stores read back as one
   };
 
   // For the window: the stamp of each source's and each (source, dimension)'s last change.
