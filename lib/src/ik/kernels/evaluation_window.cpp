@@ -7,9 +7,7 @@ EvaluationWindow::EvaluationWindow(SearchContext& s, int capacity, Rebuild rebui
       terms_(!s.problem().terms().empty()),
       rebuild_(rebuild),
       capacity_(std::max(1, capacity)),
-      window_(std::max(1, capacity)) {
-  ahead_q_.resize(s.dim());
-}
+      window_(std::max(1, capacity)) {}
 
 void EvaluationWindow::evaluateAhead(const Eigen::Ref<const Eigen::MatrixXd>& x) {
   const Eigen::Index n = x.cols();
@@ -25,7 +23,7 @@ void EvaluationWindow::evaluateAhead(const Eigen::Ref<const Eigen::MatrixXd>& x)
 }
 
 double EvaluationWindow::acceptWithTerms(const double* q, Eigen::Index column) {
-  ahead_q_ = Eigen::Map<const Eigen::VectorXd>(q, s_.dim());
+  ahead_q_ = Eigen::Map<const Eigen::VectorXd>(q, s_.dim());  // allocates once, on the first term
   const double f = ahead_f_[column] + s_.problem_.termsObjective(ahead_q_, ahead_tips_.col(column), s_.ws_);
   s_.record(q, f, ahead_error_sq_[column]);
   return f;

@@ -40,13 +40,16 @@ AbcSolver::AbcSolver(AbcParams params) : params_(params) { params_.validate(); }
 // (kernels/evaluation_window.hpp), which computes the FK of the whole phase at once and rebuilds
 // a candidate whose source or partner an earlier visit of the phase changed: the sequential
 // algorithm bit for bit.
-void AbcSolver::search(SearchContext& s) const {
+namespace {
+
+// The search of AbcSolver::search, compiled once per update form (Paper: Djedili et al. Eq. 2).
+template <bool paper>
+void abcSearch(SearchContext& s, const AbcParams& params) {
   const int d = s.dim();
   // SN food sources, one employed bee each (half the colony). A move needs a partner source
   // k != i, so a colony of 2 or 3 still gets two sources.
   const int sn = std::max(2, s.populationSize() / 2);
-  const long long limit = params_.limit > 0 ? params_.limit : static_cast<long long>(sn) * d;
-  const bool paper = params_.update == AbcParams::Update::paper;
+  const long long limit = params.limit > 0 ? params.limit : static_cast<long long>(sn) * d;
   auto& rng = s.rng();
   const double* lo = s.lower().data();
   const double* hi = s.upper().data();
@@ -64,7 +67,7 @@ void AbcSolver::search(SearchContext& s) const {
   auto draw = [&](int i) {
     int j = 0, k;
     double phi;
-    if (paper) {
+    if constexpr (paper) {
       k = rng.index(sn - 1);
       phi = rng.uniform();  // r in [0, 1]
     } else {
@@ -95,7 +98,7 @@ void AbcSolver::search(SearchContext& s) const {
     const double* xi = xs + static_cast<std::ptrdiff_t>(m.source) * d;
     const double* xk = xs + static_cast<std::ptrdiff_t>(m.partner) * d;
     double* c = cs + static_cast<std::ptrdiff_t>(t) * d;
-    if (paper) {
+    if constexpr (paper) {
       // x_new = x_old + r (x_old - x_r), every dimension (Djedili et al. Eq. 2)
       for (int q = 0; q < d; ++q) c[q] = std::clamp(xi[q] + m.phi * (xi[q] - xk[q]), lo[q], hi[q]);
     } else {
@@ -109,7 +112,10 @@ void AbcSolver::search(SearchContext& s) const {
     const Move m = ms[t];
     const std::uint32_t now = w->stamp();
     if (sch[m.source] == now) return true;
-    return paper ? sch[m.partner] == now : ch[static_cast<std::ptrdiff_t>(m.partner) * d + m.j] == now;
+    if constexpr (paper)
+      return sch[m.partner] == now;
+    else
+      return ch[static_cast<std::ptrdiff_t>(m.partner) * d + m.j] == now;
   };
   // Greedy selection between the candidate and its source (K&B 2007: memorise the better, else
   // count a trial). f rather than fit: the same order, without 1 / (1 + f) rounding to 1.
@@ -120,7 +126,7 @@ void AbcSolver::search(SearchContext& s) const {
       const std::uint32_t now = w->stamp();
       double* xi = xs + static_cast<std::ptrdiff_t>(i) * d;
       const double* c = cs + static_cast<std::ptrdiff_t>(t) * d;
-      if (paper) {
+      if constexpr (paper) {
         for (int q = 0; q < d; ++q) xi[q] = c[q];
       } else {
         xi[m.j] = c[m.j];  // the candidate is the source but in dimension j
@@ -172,6 +178,15 @@ void AbcSolver::search(SearchContext& s) const {
       trials[worn] = 0;
     }
   }
+}
+
+}  // namespace
+
+void AbcSolver::search(SearchContext& s) const {
+  if (params_.update == AbcParams::Update::paper)
+    abcSearch<true>(s, params_);
+  else
+    abcSearch<false>(s, params_);
 }
 
 }  // namespace arcik
