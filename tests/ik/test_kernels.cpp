@@ -4,6 +4,7 @@
 
 #include <catch2/catch.hpp>
 #include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <cstring>
 #include <limits>
@@ -24,6 +25,20 @@ namespace {
 
 bool sameBits(const std::vector<double>& a, const std::vector<double>& b) {
   return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(double)) == 0;
+}
+
+// The lane kernels against their scalar references: bit for bit without FMA contraction; in
+// -march=native builds with FMA the compiler may fuse a * b + c differently in the two (as
+// tests/support/solver_checks.hpp says), so there within a few ulp.
+bool sameMove(const std::vector<double>& a, const std::vector<double>& b) {
+#if !defined(__FMA__)
+  return sameBits(a, b);
+#else
+  if (a.size() != b.size()) return false;
+  for (std::size_t i = 0; i < a.size(); ++i)
+    if (!(std::abs(a[i] - b[i]) <= 1e-14 * std::max(1.0, std::abs(b[i])))) return false;
+  return true;
+#endif
 }
 
 // Values around a box [lo, hi] so that moves land inside, on and beyond the bounds.
@@ -63,8 +78,8 @@ TEST_CASE("BA's lane move equals its scalar reference bit for bit", "[kernels][b
       kernels::batMoveReference(d, f, step, walk, x.data(), v.data(), eps.data(), best.data(), lo.data(), hi.data(),
                                 range.data(), c2.data(), v2.data());
       INFO("d = " << d << ", trial " << trial);
-      REQUIRE(sameBits(c1, c2));
-      REQUIRE(sameBits(v1, v2));
+      REQUIRE(sameMove(c1, c2));
+      REQUIRE(sameMove(v1, v2));
       for (int j = 0; j < d; ++j) {
         REQUIRE(c1[static_cast<std::size_t>(j)] >= lo[static_cast<std::size_t>(j)]);
         REQUIRE(c1[static_cast<std::size_t>(j)] <= hi[static_cast<std::size_t>(j)]);
@@ -94,8 +109,8 @@ TEST_CASE("PSO's lane move equals its scalar reference bit for bit", "[kernels][
       kernels::psoMoveReference(d, w, x.data(), v.data(), p.data(), g.data(), a.data(), b.data(), vmax.data(),
                                 lo.data(), hi.data(), x2.data(), v2.data());
       INFO("d = " << d << ", trial " << trial);
-      REQUIRE(sameBits(x1, x2));
-      REQUIRE(sameBits(v1, v2));
+      REQUIRE(sameMove(x1, x2));
+      REQUIRE(sameMove(v1, v2));
     }
   }
 }

@@ -125,6 +125,9 @@ TEST_CASE("the same seed gives the same normals", "[rng]") {
   CHECK(differs);
 }
 
+// Without FMA contraction (which may fuse the wedge's y differently in the two): see
+// tests/support/solver_checks.hpp.
+#if !defined(__FMA__)
 TEST_CASE("normal() gives the bits of the plain ziggurat reference", "[rng][kernels]") {
   // Seeds whose streams pass through the wedges and the tail many times.
   for (std::uint64_t seed : {1ULL, 7ULL, 20261215ULL}) {
@@ -139,3 +142,4 @@ TEST_CASE("normal() gives the bits of the plain ziggurat reference", "[rng][kern
     CHECK(a.next() == b.next());  // the same number of draws
   }
 }
+#endif
