@@ -5,7 +5,7 @@
 #include <cstring>
 
 #include "arcik/errors.hpp"
-#include "arcik/kinematics/fast_math.hpp"
+#include "ik/kernels/fast_math.hpp"
 #include "arc_rotation.hpp"
 
 // The 4- and 8-lane kernels and every helper that takes or returns their vectors are always

@@ -3,6 +3,7 @@
 #include "arcik/errors.hpp"
 #include "arcik/ik/search.hpp"
 #include "arcik/ik/solver_params.hpp"
+#include "ik/solvers/pso_swarm.hpp"
 
 namespace arcik {
 

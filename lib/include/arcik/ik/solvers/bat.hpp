@@ -1,6 +1,7 @@
 #pragma once
 // Bat algorithm: Yang 2010, "A new metaheuristic bat-inspired algorithm" (NICSO 2010),
-// Eq. 2-6. The frequency is Yang's Eq. 2, not Djedili et al.'s Eq. 6 (garbled in that paper).
+// Eq. 2-6. The frequency is Yang's Eq. 2 by default; BatParams::frequency = paper gives the
+// literal Eq. 6 of Djedili et al. (see docs/solvers.md).
 //
 // Per bat i and iteration t:
 //   f_i = f_min + (f_max - f_min) beta, beta ~ U[0, 1]                 (Yang Eq. 2)
@@ -49,7 +50,7 @@ class BatSolver final : public Solver {
   const BatParams& params() const { return params_; }
 
  protected:
-  void search(detail::Search& s) const override;
+  void search(SearchContext& s) const override;
 
  private:
   BatParams params_;
