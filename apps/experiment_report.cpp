@@ -69,7 +69,7 @@ std::string csvRecords(const Robot& robot, const std::vector<SolveRecord>& recor
     if (with_point) os << r.point << ',';
     os << r.run << ',' << r.seed;
     for (int i = 0; i < 3; ++i) os << ',' << num(r.target[i]);
-    for (int i = 0; i < r.result.theta.size(); ++i) os << ',' << num(r.result.theta[i]);
+    for (int i = 0; i < r.result.q.size(); ++i) os << ',' << num(r.result.q[i]);
     for (int i = 0; i < 3; ++i) os << ',' << num(r.result.tip[i]);
     os << ',' << num(r.result.error_mm) << ',' << fmt("%.6f", r.result.time_ms) << ',' << r.result.evaluations << ','
        << r.result.iterations << ',' << toString(r.result.status) << '\n';
@@ -103,7 +103,7 @@ nlohmann::json recordsJson(const Robot& robot, const std::vector<SolveRecord>& r
   nlohmann::json a = nlohmann::json::array();
   for (const auto& r : records) {
     nlohmann::json q = nlohmann::json::object();  // every variable, by name
-    for (int i = 0; i < r.result.theta.size(); ++i) q[names[static_cast<std::size_t>(i)]] = r.result.theta[i];
+    for (int i = 0; i < r.result.q.size(); ++i) q[names[static_cast<std::size_t>(i)]] = r.result.q[i];
     a.push_back({{"solver", r.solver},
                  {"t", r.point},
                  {"run", r.run},

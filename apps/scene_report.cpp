@@ -143,7 +143,7 @@ nlohmann::json runJson(const Robot& robot, const std::string& solver, const Scen
           {"outcome", toString(r.status)},
           {"collision_free", r.collision_free},
           {"within_tolerance", run.within_tolerance},
-          {"q", vec(r.ik.theta)},
+          {"q", vec(r.ik.q)},
           {"tip", vec3(r.ik.tip)},
           {"error_mm", r.ik.error_mm},
           {"clearance_mm", finiteOrNull(r.clearance_mm)},
@@ -154,7 +154,7 @@ nlohmann::json runJson(const Robot& robot, const std::string& solver, const Scen
           {"evaluations", r.ik.evaluations},
           {"iterations", r.ik.iterations},
           {"message", r.ik.message}};
-  if (with_backbone) j["backbone"] = backbone(robot, r.ik.theta);
+  if (with_backbone) j["backbone"] = backbone(robot, r.ik.q);
   return j;
 }
 
@@ -427,7 +427,7 @@ std::string sceneSummaryText(const SceneReport& rep, int per_run_limit) {
   if (s.best >= 0) {
     const SceneRun& b = runs[static_cast<std::size_t>(s.best)];
     os << "  best: run " << b.run << ", q [";
-    for (int i = 0; i < b.result.ik.theta.size(); ++i) os << (i ? ", " : "") << fmt("%.6f", b.result.ik.theta[i]);
+    for (int i = 0; i < b.result.ik.q.size(); ++i) os << (i ? ", " : "") << fmt("%.6f", b.result.ik.q[i]);
     os << "] rad, tip [" << fmt("%.4f", b.result.ik.tip.x()) << ", " << fmt("%.4f", b.result.ik.tip.y()) << ", "
        << fmt("%.4f", b.result.ik.tip.z()) << "] mm\n";
   }

@@ -22,7 +22,7 @@ obstacles:
   - {type: capsule, center: [60, -60, 250], radius: 10, length: 120, rpy: [1.5708, 0, 0]}
   - {type: mesh, file: meshes/cube20.stl, position: [-60, -60, 300], rpy: [0, 0, 0.7854], scale: 1.5}
 
-start: {theta: [0, 0.1, 0, -0.1]}
+start: {q: [0, 0.1, 0, -0.1]}
 goal: {position: [40, 100, 180], tolerance: 0.05}
 solver: {name: pso, population: 30, iterations: 100, seed: 7, max_evaluations: 5000, time_limit_ms: 250,
          stop_at_tolerance: true}

@@ -13,7 +13,7 @@ obstacles:
   - {type: box, name: plate_right, center: [108, 0, 110], size: [200, 300, 20]}
   # A lid 85 mm above the slot: the robot cannot leave the slot straight up.
   - {type: box, name: lid, center: [0, 0, 215], size: [80, 80, 20]}
-start: {theta: [0, 1.5, 0, 0]}        # up through the slot, bent along it (y): clear of everything
+start: {q: [0, 1.5, 0, 0]}        # up through the slot, bent along it (y): clear of everything
 goal: {position: [120, 40, 220], tolerance: 0.01}
 solver: {name: pso_lm, population: 20, iterations: 200, seed: 1, stop_at_tolerance: true}
 collision: {safety_margin: 2, penalty_weight: 1000, capsules_per_section: 8, self_collision: true}

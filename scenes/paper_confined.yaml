@@ -29,7 +29,7 @@ robot:
 obstacles:
   - {type: sphere, name: lower_sphere, center: [30, 0, 180], radius: 80}
   - {type: sphere, name: upper_sphere, center: [30, 0, 280], radius: 80}
-start: {theta: [-1.0, 0, 0, 0]}         # leaning away from the spheres (the straight pose collides, see above)
+start: {q: [-1.0, 0, 0, 0]}         # leaning away from the spheres (the straight pose collides, see above)
 goal: {position: [40, 100, 180], tolerance: 0.01}
 solver: {name: pso_lm, population: 20, iterations: 80, seed: 1, stop_at_tolerance: true}
 collision: {safety_margin: 2, penalty_weight: 1000, capsules_per_section: 8, self_collision: true}

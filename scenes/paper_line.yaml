@@ -9,7 +9,7 @@ obstacles:
   - {type: sphere, name: front_sphere, center: [60, 70, 180], radius: 35}
   - {type: sphere, name: back_sphere, center: [-50, -60, 220], radius: 30}
   - {type: cylinder, name: post, center: [80, -60, 120], radius: 12, length: 240}
-start: {theta: [0, 0, 0, 0]}            # straight: the line's t = 0 point [0, 0, 360]
+start: {q: [0, 0, 0, 0]}            # straight: the line's t = 0 point [0, 0, 360]
 goal: {position: [100, 0, 260], tolerance: 0.01}   # t = 10
 solver: {name: pso_lm, population: 20, iterations: 80, seed: 1, stop_at_tolerance: true}
 collision: {safety_margin: 2, penalty_weight: 1000, capsules_per_section: 8, self_collision: true}

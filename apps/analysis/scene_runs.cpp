@@ -48,7 +48,7 @@ std::vector<SceneRun> runScene(const SceneSetup& setup, const SceneRunPlan& plan
     r.seed = options.seed;
     r.result = solveCollisionAware(*solver, setup.problem, setup.checker, options, penalize);
     r.within_tolerance = r.result.ik.error_mm <= options.tolerance_mm;
-    r.obstacle_clearance_mm = setup.obstacle_checker->clearance(r.result.ik.theta, scratch);
+    r.obstacle_clearance_mm = setup.obstacle_checker->clearance(r.result.ik.q, scratch);
     out.push_back(std::move(r));
     if (progress) progress(i + 1, plan.runs);
     if (stopRequested(plan.options.stop)) break;

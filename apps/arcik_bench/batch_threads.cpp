@@ -45,7 +45,7 @@ void runBatchThreads(Context& ctx) {
     t2.push_back(nowNs() - t0);
     c2.push_back(processCpuNs() - u0);
     for (std::size_t i = 0; i < a.size(); ++i)
-      identical = identical && a[i].theta == b[i].theta && a[i].evaluations == b[i].evaluations;
+      identical = identical && a[i].q == b[i].q && a[i].evaluations == b[i].evaluations;
   }
   const double m1 = median(t1), m2 = median(t2), speedup = m1 / m2;
   emit("## 6. Batch solving on 1 and 2 threads\n\n");

@@ -73,16 +73,16 @@ TEST_CASE("runExperiment1 records each run with its derived seed, reproducibly",
     o.iterations = plan.iterations;
     o.seed = rec.seed;
     const SolveResult direct = makeSolver("pso")->solve(problem, o);
-    CHECK(direct.theta == rec.result.theta);
+    CHECK(direct.q == rec.result.q);
     CHECK(rec.result.evaluations == direct.evaluations);
     CHECK(rec.result.iterations == plan.iterations);  // no early stop at the tolerance
   }
-  CHECK(records[0].result.theta != records[1].result.theta);
+  CHECK(records[0].result.q != records[1].result.q);
   // A warm-up solve changes no record.
   ExperimentPlan warm = plan;
   warm.warm_up = true;
   const auto again = runExperiment1(robot, warm);
-  for (std::size_t i = 0; i < records.size(); ++i) CHECK(again[i].result.theta == records[i].result.theta);
+  for (std::size_t i = 0; i < records.size(); ++i) CHECK(again[i].result.q == records[i].result.q);
 }
 
 TEST_CASE("runExperiment2 walks the line with runs_per_point solves per point", "[experiments]") {

@@ -82,12 +82,12 @@ TEST_CASE("scene runs: plan from the scene, validation, determinism, summary and
     REQUIRE(a.size() == 3);
     for (int i = 0; i < 3; ++i) {
       CHECK(a[i].seed == sceneRunSeed(plan.options.seed, i));
-      CHECK(a[i].result.ik.theta == b[i].result.ik.theta);
+      CHECK(a[i].result.ik.q == b[i].result.ik.q);
     }
     SceneRunPlan single = plan;
     single.runs = 1;
     single.options.seed = a[2].seed;
-    CHECK(runScene(setup, single)[0].result.ik.theta == a[2].result.ik.theta);
+    CHECK(runScene(setup, single)[0].result.ik.q == a[2].result.ik.q);
   }
   SECTION("summary counts and the best run") {
     plan.solver = "pso";
@@ -147,7 +147,7 @@ TEST_CASE("experiment 3: unpenalised random PSO solutions include collisions, co
   const auto runs = runScene(setup, confinedPlan(scene, "pso", false, 20));
   int colliding = 0, colliding_dense = 0;
   for (const auto& r : runs) {
-    const double dense = denseSphereClearance(scene, r.result.ik.theta);
+    const double dense = denseSphereClearance(scene, r.result.ik.q);
     colliding += !r.result.collision_free;
     colliding_dense += dense < 0.0;
     // The capsule chain is conservative: whatever it calls free is free.
@@ -172,7 +172,7 @@ TEST_CASE("experiment 3: every penalised solution is collision-free, confirmed b
       INFO("run " << r.run << " seed " << r.seed);
       CHECK(r.result.success());
       CHECK(r.result.ik.error_mm <= scene.goal.tolerance);
-      CHECK(denseSphereClearance(scene, r.result.ik.theta) > 0.0);
+      CHECK(denseSphereClearance(scene, r.result.ik.q) > 0.0);
     }
   }
   SECTION("PSO at the paper's budget: collision-free in every run (within tolerance when it converges)") {
@@ -180,7 +180,7 @@ TEST_CASE("experiment 3: every penalised solution is collision-free, confirmed b
     for (const auto& r : runs) {
       INFO("run " << r.run << " seed " << r.seed);
       CHECK(r.result.collision_free);
-      CHECK(denseSphereClearance(scene, r.result.ik.theta) > 0.0);
+      CHECK(denseSphereClearance(scene, r.result.ik.q) > 0.0);
       if (r.result.success()) CHECK(r.result.ik.error_mm <= scene.goal.tolerance);
     }
   }

@@ -113,7 +113,7 @@ TEST_CASE("collision-aware solve never calls a colliding configuration a success
     CHECK(r.collision_free == (r.clearance_mm > 0));
     successes += r.success();
     const CollisionAwareResult again = solveCollisionAware(pso, problem, checker, opt, true);
-    CHECK(again.ik.theta == r.ik.theta);  // deterministic
+    CHECK(again.ik.q == r.ik.q);  // deterministic
   }
   CHECK(successes >= 1);
 

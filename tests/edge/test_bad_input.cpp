@@ -110,7 +110,7 @@ TEST_CASE("E6 targets absurdly far away give a finite, honest failure", "[errors
       const SolveResult r = makeSolver(name)->solve(problem, o);
       CHECK_FALSE(r.converged());
       CHECK(r.status == SolveStatus::BudgetExhausted);
-      CHECK(robot.withinBounds(r.theta));
+      CHECK(robot.withinBounds(r.q));
       CHECK(std::isfinite(r.error_mm));
       CHECK(r.error_mm >= far);  // at least |target| - reach, reported, not hidden
       CHECK_THAT(r.message, Catch::Contains("best residual"));
@@ -159,7 +159,7 @@ TEST_CASE("E10 zero obstacles: a valid world, infinite clearance, IK and plannin
     CHECK(r.obstacle_clearance_mm == kInfinity);
   }
   const MotionPlanner planner(setup.checker, scene.planning.options);
-  const PlanResult pr = planner.planToConfiguration(scene.start, runs[0].result.ik.theta);
+  const PlanResult pr = planner.planToConfiguration(scene.start, runs[0].result.ik.q);
   CHECK(pr.status == PlanStatus::Exact);
 }
 

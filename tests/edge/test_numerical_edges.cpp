@@ -25,11 +25,11 @@ namespace {
 void requireHonest(const SolveResult& r, const IkProblem& problem, const SolveOptions& o) {
   const Robot& robot = problem.robot();
   INFO(r.solver << ": " << r.report());
-  REQUIRE(r.theta.size() == robot.numVariables());
-  REQUIRE(r.theta.allFinite());
-  CHECK(robot.withinBounds(r.theta));
+  REQUIRE(r.q.size() == robot.numVariables());
+  REQUIRE(r.q.allFinite());
+  CHECK(robot.withinBounds(r.q));
   REQUIRE(r.tip.allFinite());
-  const Eigen::Vector3d tip = tipPosition(robot, r.theta);
+  const Eigen::Vector3d tip = tipPosition(robot, r.q);
   CHECK((r.tip - tip).norm() <= 1e-9 * (1.0 + robot.totalLength()));
   CHECK(std::isfinite(r.error_mm));
   CHECK(r.error_mm == Approx((problem.target() - tip).norm()).margin(1e-9 * (1.0 + robot.totalLength())));
@@ -194,11 +194,11 @@ TEST_CASE("targets extremely close to an obstacle", "[edge][collision][solver]")
           o.tolerance_mm = 0.05;
           const CollisionAwareResult res = solveCollisionAware(*makeSolver(name), IkProblem(checker->robotPtr(), target), checker, o);
           INFO(res.ik.report());
-          REQUIRE(res.ik.theta.allFinite());
-          CHECK(robot.withinBounds(res.ik.theta));
+          REQUIRE(res.ik.q.allFinite());
+          CHECK(robot.withinBounds(res.ik.q));
           CHECK(std::isfinite(res.clearance_mm));
           auto scratch = checker->makeScratch();
-          CHECK(res.clearance_mm == checker->clearance(res.ik.theta, scratch));
+          CHECK(res.clearance_mm == checker->clearance(res.ik.q, scratch));
           CHECK(res.collision_free == (res.clearance_mm > 0.0));
           CHECK(res.success() == (res.ik.converged() && res.collision_free));
           if (gap < 0) CHECK_FALSE(res.success());

@@ -121,7 +121,7 @@ void checkEvaluatedWithinBounds(const Solver& solver, const Eigen::Vector3d& tar
   int outside = 0;
   for (const auto& q : seen) outside += withinBounds(problem.robot(), q) ? 0 : 1;
   CHECK(outside == 0);
-  CHECK(withinBounds(problem.robot(), r.theta));
+  CHECK(withinBounds(problem.robot(), r.q));
 }
 
 void checkDeterminism(const Solver& solver) {
@@ -129,12 +129,12 @@ void checkDeterminism(const Solver& solver) {
   SolveOptions o;
   o.seed = 42;
   const SolveResult a = solver.solve(problem, o), b = solver.solve(problem, o);
-  CHECK(a.theta == b.theta);  // bit-identical
+  CHECK(a.q == b.q);  // bit-identical
   CHECK(a.history == b.history);
   CHECK(a.evaluations == b.evaluations);
   o.seed = 43;
   const SolveResult c = solver.solve(problem, o);
-  CHECK(c.theta != a.theta);
+  CHECK(c.q != a.q);
   CHECK(c.history != a.history);
 }
 
@@ -160,7 +160,7 @@ void checkEvaluationCap(const Solver& solver) {
     CHECK(r.evaluations == cap);  // the default budget is larger than every cap here
     CHECK(r.status == SolveStatus::BudgetExhausted);
     CHECK_THAT(r.message, Catch::Contains("evaluation cap"));
-    CHECK(withinBounds(problem.robot(), r.theta));
+    CHECK(withinBounds(problem.robot(), r.q));
   }
 }
 
@@ -191,9 +191,9 @@ void checkThreads(const Solver& solver) {
   std::thread b([&] { t2 = solver.solve(problem, o2); });
   a.join();
   b.join();
-  CHECK(t1.theta == s1.theta);
+  CHECK(t1.q == s1.q);
   CHECK(t1.history == s1.history);
-  CHECK(t2.theta == s2.theta);
+  CHECK(t2.q == s2.q);
   CHECK(t2.history == s2.history);
 }
 
@@ -223,7 +223,7 @@ TEST_CASE("abc reaches the paper's target", "[solver][abc]") {
   const SolveResult r = solver.solve(IkProblem(dcmSCdcr(), kPaperTarget), o);
   CHECK(r.error_mm < 0.5);
   CHECK(r.solver == "abc");
-  const Eigen::VectorXd& theta = r.theta;
+  const Eigen::VectorXd& theta = r.q;
   CHECK((tipPosition(dcmSCdcr(), theta) - kPaperTarget).norm() == Approx(r.error_mm));
 }
 
@@ -293,7 +293,7 @@ TEST_CASE("abc's paper update (Eq. 2) is its own deterministic variant within th
   o.seed = 3;
   const SolveResult a = solver.solve(problem, o), b = AbcSolver().solve(problem, o);
   CHECK(a.history.front() == b.history.front());  // the same initial colony
-  CHECK(a.theta != b.theta);
+  CHECK(a.q != b.q);
   CHECK(a.history != b.history);
   CHECK(a.history.back() < a.history.front());  // it does search
   checkField([] {
@@ -342,7 +342,7 @@ TEST_CASE("aco reaches the paper's target", "[solver][aco]") {
     o.seed = seed;
     const SolveResult r = solver.solve(IkProblem(dcmSCdcr(), kPaperTarget), o);
     CHECK(r.solver == "aco");
-    CHECK((tipPosition(dcmSCdcr(), r.theta) - kPaperTarget).norm() == Approx(r.error_mm));
+    CHECK((tipPosition(dcmSCdcr(), r.q) - kPaperTarget).norm() == Approx(r.error_mm));
     CHECK(r.evaluations == 20 + 80 * 20);  // k initial solutions, then m ants per iteration
     best = std::min(best, r.error_mm);
   }
@@ -372,7 +372,7 @@ TEST_CASE("aco archive size and evaluation count", "[solver][aco]") {
     p.archive_size = k;
     const SolveResult r = AcoSolver(p).solve(problem, o);
     CHECK(r.evaluations == (k == 0 ? 3 : k) + 10 * 3);
-    CHECK(withinBounds(problem.robot(), r.theta));
+    CHECK(withinBounds(problem.robot(), r.q));
   }
 }
 

@@ -86,7 +86,7 @@ std::vector<double> checkSeedsReach(const Solver& solver, int seeds) {
     o.seed = static_cast<std::uint64_t>(seed);
     const SolveResult r = solver.solve(problem, o);
     INFO("seed " << seed << ": " << r.report());
-    CHECK(problem.robot().withinBounds(r.theta));
+    CHECK(problem.robot().withinBounds(r.q));
     within += r.error_mm < 0.5;
     errors.push_back(r.error_mm);
   }
@@ -132,7 +132,7 @@ void checkEverythingWithinBounds(const Solver& solver) {
                                     (robot.upperBounds() - q).minCoeff()});
       }
       CHECK(outside == 0);
-      CHECK(robot.withinBounds(r.theta));
+      CHECK(robot.withinBounds(r.q));
     }
     // Beyond reach, the search presses against the walls, so the bounds handling was exercised
     // (BA clamps onto them; the GA's bounded operators approach them: within 0.3 % of the range).
@@ -145,12 +145,12 @@ void checkDeterminism(const Solver& solver) {
   SolveOptions o;
   o.seed = 11;
   const SolveResult a = solver.solve(problem, o), b = solver.solve(problem, o);
-  CHECK(a.theta == b.theta);  // bit-identical
+  CHECK(a.q == b.q);  // bit-identical
   CHECK(a.history == b.history);
   CHECK(a.evaluations == b.evaluations);
   o.seed = 12;
   const SolveResult c = solver.solve(problem, o);
-  CHECK(c.theta != a.theta);
+  CHECK(c.q != a.q);
   CHECK(c.history != a.history);
 }
 
@@ -212,9 +212,9 @@ void checkConcurrentSolves(const Solver& solver) {
   std::thread b([&] { t2 = solver.solve(problem, o2); });
   a.join();
   b.join();
-  CHECK(t1.theta == s1.theta);
+  CHECK(t1.q == s1.q);
   CHECK(t1.history == s1.history);
-  CHECK(t2.theta == s2.theta);
+  CHECK(t2.q == s2.q);
   CHECK(t2.history == s2.history);
 }
 
@@ -390,7 +390,7 @@ TEST_CASE("BA's paper frequency (Eq. 6) is its own deterministic variant within 
     o.seed = seed;
     const SolveResult a = BatSolver(paper_flights).solve(problem, o), b = BatSolver(yang_flights).solve(problem, o);
     CHECK(a.history.front() == b.history.front());  // the same initial swarm
-    CHECK(a.theta != b.theta);
+    CHECK(a.q != b.q);
     CHECK(a.history != b.history);
   }
 }

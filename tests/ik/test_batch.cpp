@@ -52,7 +52,7 @@ std::vector<Eigen::Vector3d> randomTargets(const Robot& robot, int n, std::uint6
 }
 
 void checkIdentical(const SolveResult& a, const SolveResult& b) {
-  CHECK(a.theta == b.theta);
+  CHECK(a.q == b.q);
   CHECK(a.history == b.history);
   CHECK(a.evaluations == b.evaluations);
   CHECK(a.status == b.status);
@@ -233,7 +233,7 @@ TEST_CASE("the default solver converges on the paper's targets", "[solver][pso_l
     for (const auto& r : solveBatch(*solver, base, targets, o, 2)) {
       INFO(r.report());
       CHECK(r.converged());
-      CHECK(base.robot().withinBounds(r.theta));
+      CHECK(base.robot().withinBounds(r.q));
     }
   }
 }

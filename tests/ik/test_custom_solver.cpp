@@ -60,10 +60,10 @@ TEST_CASE("the example DE solver is deterministic per seed and stops like the bu
   SolveOptions o;
   o.seed = 11;
   const SolveResult a = de.solve(problem, o), b = de.solve(problem, o);
-  CHECK(a.theta == b.theta);
+  CHECK(a.q == b.q);
   CHECK(a.history == b.history);
   o.seed = 12;
-  CHECK(de.solve(problem, o).theta != a.theta);
+  CHECK(de.solve(problem, o).q != a.q);
   // The context's stop policy: the evaluation cap and stop_at_tolerance hold without any check
   // in the example's code.
   o.max_evaluations = 97;
@@ -88,7 +88,7 @@ TEST_CASE("the example DE solver evaluates only within the bounds", "[solver][cu
     const SolveResult r = example::DifferentialEvolution().solve(problem, o);
     REQUIRE(static_cast<long long>(recorder->seen.size()) >= r.evaluations);
     for (const auto& q : recorder->seen) REQUIRE(robot.withinBounds(q));
-    CHECK(robot.withinBounds(r.theta));
+    CHECK(robot.withinBounds(r.q));
   }
 }
 

@@ -178,7 +178,7 @@ void checkSame(const Trace& a, const Trace& b) {
   REQUIRE(sameBits(a.f, b.f));
   CHECK(a.result.evaluations == b.result.evaluations);
   CHECK(a.result.iterations == b.result.iterations);
-  CHECK(a.result.theta == b.result.theta);
+  CHECK(a.result.q == b.result.q);
   CHECK(sameBits(a.result.history, b.result.history));
   CHECK(a.result.status == b.result.status);
 }

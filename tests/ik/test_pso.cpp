@@ -117,7 +117,7 @@ TEST_CASE("synchronous PSO stays available and differs from the asynchronous one
   SolveOptions o;
   const SolveResult sync = PsoSolver(p).solve(problem, o), async = PsoSolver().solve(problem, o);
   CHECK(sync.evaluations == async.evaluations);
-  CHECK(sync.theta != async.theta);
+  CHECK(sync.q != async.q);
   // Within 0.5 mm in the best of 3 seeds (one seed alone missed for 3 of 10,000).
   double best = sync.error_mm;
   for (std::uint64_t seed : {2u, 3u}) {

@@ -60,7 +60,7 @@ TEST_CASE("the hybrid converges to 1e-6 mm on random reachable targets", "[solve
     o.tolerance_mm = 1e-6;
     const SolveResult r = solver.solve(IkProblem(robot, tipPosition(robot, q)), o);
     converged += r.converged();
-    CHECK(robot.withinBounds(r.theta));
+    CHECK(robot.withinBounds(r.q));
   }
   CHECK(converged == n);
 }

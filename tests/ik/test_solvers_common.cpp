@@ -49,8 +49,8 @@ TEST_CASE("every solver reaches the paper's target within the bounds", "[solver]
         const SolveResult r = solver->solve(problem, o);
         INFO(r.report());
         best = std::min(best, r.error_mm);
-        CHECK(problem.robot().withinBounds(r.theta));
-        CHECK((tipPosition(problem.robot(), r.theta) - r.tip).norm() < 1e-12);
+        CHECK(problem.robot().withinBounds(r.q));
+        CHECK((tipPosition(problem.robot(), r.q) - r.tip).norm() < 1e-12);
         CHECK(r.error_mm == Approx((r.tip - kPaperTarget).norm()).margin(1e-12));
         CHECK(r.objective == Approx(0.5 * r.error_mm * r.error_mm).margin(1e-15));
         CHECK(r.evaluations > 0);
@@ -92,12 +92,12 @@ TEST_CASE("same seed gives bit-identical results, another seed another", "[solve
       SolveOptions o;
       o.seed = 42;
       const SolveResult a = solver->solve(problem, o), b = solver->solve(problem, o);
-      CHECK(a.theta == b.theta);
+      CHECK(a.q == b.q);
       CHECK(a.history == b.history);
       CHECK(a.evaluations == b.evaluations);
       o.seed = 43;
       const SolveResult c = solver->solve(problem, o);
-      CHECK(c.theta != a.theta);
+      CHECK(c.q != a.q);
     }
   }
 }
@@ -157,7 +157,7 @@ TEST_CASE("budget, time limit and cancellation stop every solver", "[solver]") {
       CHECK(r.status == SolveStatus::Cancelled);
       CHECK(calls == 3);
       CHECK(r.iterations == 2);
-      CHECK(problem.robot().withinBounds(r.theta));
+      CHECK(problem.robot().withinBounds(r.q));
     }
   }
 }
@@ -177,7 +177,7 @@ TEST_CASE("a stop request ends every solver promptly with the best so far", "[so
       CHECK(r.status == SolveStatus::Cancelled);
       CHECK_THAT(r.message, Catch::Contains("stopped on request"));
       CHECK(r.evaluations <= o.population);
-      CHECK(problem.robot().withinBounds(r.theta));
+      CHECK(problem.robot().withinBounds(r.q));
       CHECK(std::isfinite(r.error_mm));
 
       // Set from another thread during a long solve (of a target out of reach, so that nothing
@@ -193,7 +193,7 @@ TEST_CASE("a stop request ends every solver promptly with the best so far", "[so
       setter.join();
       CHECK(r.status == SolveStatus::Cancelled);
       CHECK(r.iterations < o.iterations);
-      CHECK(far.robot().withinBounds(r.theta));
+      CHECK(far.robot().withinBounds(r.q));
       CHECK(r.error_mm < (far.target() - tipPosition(far.robot(), far.robot().straightConfiguration())).norm());
     }
   }
@@ -238,7 +238,7 @@ TEST_CASE("one solver object serves two threads at once", "[solver][threads]") {
       std::thread t0(work, 0), t1(work, 1);
       t0.join();
       t1.join();
-      for (int i = 0; i < 8; ++i) CHECK(parallel[static_cast<std::size_t>(i)].theta == sequential[static_cast<std::size_t>(i)].theta);
+      for (int i = 0; i < 8; ++i) CHECK(parallel[static_cast<std::size_t>(i)].q == sequential[static_cast<std::size_t>(i)].q);
     }
   }
 }

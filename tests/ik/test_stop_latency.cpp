@@ -101,7 +101,7 @@ TEST_CASE("E20 long robots with the collision penalty stop within 2x the time li
           INFO(r.report());
           CHECK(r.status == SolveStatus::TimeLimit);
           CHECK(r.evaluations > 0);
-          CHECK(problem.robot().withinBounds(r.theta));
+          CHECK(problem.robot().withinBounds(r.q));
         }
         CHECK(best_ms <= bound);
       }
@@ -205,7 +205,7 @@ TEST_CASE("E22 time limits at the extremes mean what they say", "[stop][solver][
           INFO(tiny << ": " << r.report());
           CHECK(r.status == SolveStatus::TimeLimit);
           CHECK(msSince(t0) < kSlack * 50.0);
-          CHECK(problem.robot().withinBounds(r.theta));
+          CHECK(problem.robot().withinBounds(r.q));
         }
       }
     }

@@ -202,6 +202,21 @@ TEST_CASE("start at the robot's bounds is accepted, just outside is not", "[scen
   CHECK_THAT(errorOf(head + buf).what(), Catch::Contains("start.theta[0]: ") && Catch::Contains("outside the bounds"));
 }
 
+TEST_CASE("start.q holds every variable; theta is its older name, not both", "[scene]") {
+  const std::string head = "robot: {preset: dcm_s_cdcr}\ngoal: {position: [0, 0, 300]}\n";
+  const Scene a = parseScene(head + "start: {q: [0, 0.5, 0, -0.5]}\n", "q.yaml");
+  const Scene b = parseScene(head + "start: {theta: [0, 0.5, 0, -0.5]}\n", "t.yaml");
+  CHECK(a.start == b.start);
+  CHECK(a.start[1] == 0.5);
+  CHECK(errorOf(head + "start: {q: [0, 0, 2.5, 0]}\n").key() == "start.q[2]");
+  const SceneError both = errorOf(head + "start: {q: [0, 0, 0, 0], theta: [0, 0, 0, 0]}\n");
+  CHECK(both.key() == "start.theta");
+  CHECK_THAT(both.message(), Catch::Contains("not both"));
+  const SceneError none = errorOf(head + "start: {}\n");
+  CHECK(none.key() == "start");
+  CHECK_THAT(none.message(), Catch::Contains("needs q") && Catch::Contains("theta1, theta2, theta3, theta4"));
+}
+
 TEST_CASE("solver names are checked against solverNames(), case-insensitively", "[scene]") {
   const std::string head = "robot: {preset: dcm_s_cdcr}\ngoal: {position: [0, 0, 300]}\n";
   for (const std::string& name : solverNames()) {

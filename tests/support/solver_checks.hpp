@@ -18,7 +18,7 @@ inline void checkSameSolve(const SolveResult& a, const SolveResult& b) {
   CHECK(a.iterations == b.iterations);
   CHECK(a.status == b.status);
 #if !defined(__FMA__)
-  CHECK(a.theta == b.theta);
+  CHECK(a.q == b.q);
   CHECK(a.objective == b.objective);
   CHECK(a.history == b.history);
 #else

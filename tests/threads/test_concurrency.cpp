@@ -71,7 +71,7 @@ TEST_CASE("collision-aware IK: one solver, robot and world shared by threads", "
         const auto& s = sequential[static_cast<std::size_t>(i)];
         const auto& p = parallel[static_cast<std::size_t>(i)];
         INFO("job " << i);
-        CHECK(p.ik.theta == s.ik.theta);
+        CHECK(p.ik.q == s.ik.q);
         CHECK(p.ik.error_mm == s.ik.error_mm);
         CHECK(p.ik.status == s.ik.status);
         CHECK(p.clearance_mm == s.clearance_mm);

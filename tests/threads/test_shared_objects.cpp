@@ -152,7 +152,7 @@ TEST_CASE("scenes load concurrently and one SceneSetup serves several solving th
     const auto& s = sequential[static_cast<std::size_t>(i)];
     const auto& p = parallel[static_cast<std::size_t>(i)];
     INFO("run " << i);
-    CHECK(p.result.ik.theta == s.result.ik.theta);
+    CHECK(p.result.ik.q == s.result.ik.q);
     CHECK(p.result.clearance_mm == s.result.clearance_mm);
     CHECK(p.obstacle_clearance_mm == s.obstacle_clearance_mm);
     CHECK(p.result.status == s.result.status);

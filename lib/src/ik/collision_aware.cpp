@@ -40,7 +40,7 @@ CollisionAwareResult solveCollisionAware(const Solver& solver, const IkProblem& 
     r.ik = solver.solve(problem, options);
   }
   auto scratch = checker->makeScratch();
-  r.closest = checker->closestPair(r.ik.theta, scratch);
+  r.closest = checker->closestPair(r.ik.q, scratch);
   r.clearance_mm = r.closest.distance;
   r.collision_free = r.clearance_mm > 0.0;
   r.status = !r.collision_free    ? CollisionAwareStatus::Collides

@@ -240,7 +240,7 @@ bool SearchContext::nextIteration() {
 SolveResult SearchContext::finish(const std::string& solver_name) {
   SolveResult r;
   r.solver = solver_name;
-  r.theta = best_;
+  r.q = best_;
   const Evaluation e = problem_.evaluate(best_, ws_);
   r.tip = e.tip;
   r.error_mm = e.error_mm;

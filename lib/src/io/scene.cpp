@@ -553,7 +553,8 @@ const Keys kRobotKeys = {{"preset", kOptional},   {"name", kOptional}, {"radius"
 const Keys kSectionKeys = {{"length", kOptional},   {"phi", kOptional},     {"theta_min", kOptional},
                            {"theta_max", kOptional}, {"phi_free", kOptional}, {"phi_min", kOptional},
                            {"phi_max", kOptional},   {"radius", kOptional}};
-const Keys kStartKeys = {{"theta", kRequired}};
+// q: every variable of the robot (its variableNames order); theta is its older name.
+const Keys kStartKeys = {{"q", kOptional}, {"theta", kOptional}};
 const Keys kGoalKeys = {{"position", kRequired}, {"tolerance", kOptional}};
 const Keys kSolverKeys = {{"name", kOptional},           {"population", kOptional},
                           {"iterations", kOptional},     {"seed", kOptional},
@@ -680,7 +681,10 @@ class SceneReader {
 
   Eigen::VectorXd start(const Value& v, const Robot& robot) {
     const MapReader m(p_, v, kStartKeys);
-    const Value tv = m["theta"];
+    if (m.has("q") && m.has("theta")) p_.fail(m["theta"], "give the start as q or as theta (its older name), not both");
+    if (!m.has("q") && !m.has("theta"))
+      p_.fail(v, "needs q: the start configuration, one value per variable (" + joined(robot.variableNames()) + ")");
+    const Value tv = m.has("q") ? m["q"] : m["theta"];
     const std::vector<Value> items = p_.list(tv);
     const std::vector<std::string> names = robot.variableNames();
     if (static_cast<int>(items.size()) != robot.numVariables())

@@ -29,11 +29,11 @@ std::optional<Eigen::VectorXd> IkGoalSampler::attempt(int k, double time_limit_m
   const SolveResult r = solver_->solve(problem_, o);
   if (!r.converged()) return std::nullopt;
   ompl::base::State* s = si_->allocState();
-  toState(r.theta, s);
+  toState(r.q, s);
   const bool valid = si_->isValid(s);
   si_->freeState(s);
   if (!valid) return std::nullopt;
-  return r.theta;
+  return r.q;
 }
 
 double IkGoalSampler::tipError(const Eigen::VectorXd& q) const {

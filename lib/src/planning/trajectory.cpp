@@ -81,8 +81,8 @@ Trajectory planThrough(const MotionPlanner& planner, const Eigen::VectorXd& star
       }
       const SolveResult res = ik->solve(problem, o);
       best_residual = std::min(best_residual, res.error_mm);
-      if (!res.converged() || !planner.isValid(res.theta)) continue;
-      if (!chosen || (res.theta - prev).norm() < (*chosen - prev).norm()) chosen = res.theta;
+      if (!res.converged() || !planner.isValid(res.q)) continue;
+      if (!chosen || (res.q - prev).norm() < (*chosen - prev).norm()) chosen = res.q;
       if (!chain.closest_to_previous) break;  // independent IK: the first valid solution
     }
     tr.ik_time_ms += 1e3 * secondsSince(t_ik);

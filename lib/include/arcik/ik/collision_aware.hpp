@@ -25,8 +25,8 @@ const char* toString(CollisionAwareStatus status);
 struct CollisionAwareResult {
   CollisionAwareStatus status = CollisionAwareStatus::NotConverged;
   SolveResult ik;               // the solver's result (its message extended when it collides)
-  bool collision_free = false;  // no obstacle or self contact at ik.theta (clearance > 0)
-  double clearance_mm = kInfinity;  // minimum signed clearance at ik.theta (negative: penetration)
+  bool collision_free = false;  // no obstacle or self contact at ik.q (clearance > 0)
+  double clearance_mm = kInfinity;  // minimum signed clearance at ik.q (negative: penetration)
   ClosestPair closest;          // where that clearance is
   bool success() const { return status == CollisionAwareStatus::Success; }
 };

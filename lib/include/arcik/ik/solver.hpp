@@ -65,10 +65,10 @@ const char* toString(SolveStatus status);
 struct SolveResult {
   SolveStatus status = SolveStatus::BudgetExhausted;
   std::string solver;
-  Eigen::VectorXd theta;             // best configuration (all variables, within bounds)
+  Eigen::VectorXd q;                 // best configuration: every variable (Robot::variableNames), within bounds
   Eigen::Vector3d tip = Eigen::Vector3d::Zero();
   double error_mm = 0.0;             // ||x_d - tip||
-  double objective = 0.0;            // f(theta)
+  double objective = 0.0;            // f(q)
   std::vector<double> term_values;   // per extra term of the problem
   int iterations = 0;
   long long evaluations = 0;
