@@ -3,7 +3,7 @@
 
 Layers, lowest first: model -> kinematics -> collision -> cost -> ik -> planning -> io.
 A file of lib/ in layer L may include "arcik/<M>/..." only for M at or below L (the top-level
-headers arcik/errors.hpp and arcik/limits.hpp are below every layer). Besides:
+headers arcik/errors.hpp, arcik/limits.hpp and arcik/seed.hpp are below every layer). Besides:
   - the IK core (model, kinematics, cost, ik) needs only Eigen: no file of cost/ or ik/
     includes collision/, except the two files of arcik's collision component
     (cost/collision_penalty.*, ik/collision_aware.*);
@@ -22,7 +22,7 @@ import sys
 LAYERS = ["model", "kinematics", "collision", "cost", "ik", "planning", "io"]
 RANK = {name: i for i, name in enumerate(LAYERS)}
 # Headers directly under arcik/: below every layer.
-BASE = {"errors.hpp", "limits.hpp"}
+BASE = {"errors.hpp", "limits.hpp", "seed.hpp"}
 # The files of cost/ and ik/ that belong to the collision component (they need FCL's layer).
 COLLISION_COMPONENT = {("cost", "collision_penalty"), ("ik", "collision_aware")}
 

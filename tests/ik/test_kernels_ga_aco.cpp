@@ -43,6 +43,7 @@ std::vector<IkProblem> problems() {
   out.emplace_back(dcmSCdcr(), kPaperTarget);
   std::vector<Section> s = dcmSCdcr().sections();
   s[1].phi_free = true;
+  s[1].phi = 0.0;  // a free plane has no fixed phi
   IkProblem free_plane(Robot(s, "free plane"), Eigen::Vector3d(50, -40, 250));
   free_plane.addTerm(std::make_shared<ClosenessTerm>(Eigen::VectorXd::Constant(5, 0.1), 1e-3));
   out.push_back(std::move(free_plane));
