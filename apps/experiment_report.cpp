@@ -120,6 +120,15 @@ nlohmann::json recordsJson(const Robot& robot, const std::vector<SolveRecord>& r
   return a;
 }
 
+// What the form sets, as one sentence of tables.md.
+std::string formLine(const ExperimentOutputs& out) {
+  return out.form == ExperimentForm::paper
+             ? "Form: the paper's literal reading: ABC update=paper (Eq. 2), BA frequency=paper (Eq. 6), robot "
+               "rotation " + std::string(rotationConventionName(out.robot->rotation())) + " (Eqs. 13-14)."
+             : "Form: canonical: ABC update and BA frequency as --param gives them (defaults karaboga, yang), robot "
+               "rotation " + std::string(rotationConventionName(out.robot->rotation())) + ".";
+}
+
 std::string cpuModel() {
   std::ifstream in("/proc/cpuinfo");
   std::string line;
@@ -162,6 +171,8 @@ RunConditions currentConditions() {
   return c;
 }
 
+const char* experimentFormName(ExperimentForm f) { return f == ExperimentForm::paper ? "paper" : "canonical"; }
+
 std::string experiment1Csv(const Robot& robot, const std::vector<SolveRecord>& records) {
   return csvRecords(robot, records, false);
 }
@@ -173,7 +184,9 @@ std::string markdownTables(const ExperimentOutputs& out) {
   const ExperimentPlan& plan = *out.plan;
   const RunConditions& c = out.conditions;
   std::ostringstream os;
-  os << "# Paper experiments 1 and 2 (Djedili et al., sections 4.1 and 4.2)\n\n"
+  os << "# Paper experiments 1 and 2 (Djedili et al., sections 4.1 and 4.2), " << experimentFormName(out.form)
+     << " form\n\n"
+     << formLine(out) << "\n"
      << "Robot " << out.robot->name() << "; population " << plan.population << ", " << plan.iterations
      << " iterations (no early stop); base seed " << plan.seed << "; tolerance " << plan.tolerance_mm << " mm.\n"
      << "Machine: " << c.machine << (c.cpu.empty() ? "" : "; " + c.cpu) << ". Compiler " << c.compiler
@@ -181,7 +194,7 @@ std::string markdownTables(const ExperimentOutputs& out) {
      << "Paper: MATLAB R2016a on an Intel Xeon E5-1620 @ 3.60 GHz, same population and iterations.\n";
 
   if (out.ran1) {
-    os << "\n## Table 2: target [" << plan.target1.x() << ", " << plan.target1.y() << ", " << plan.target1.z()
+    os << "\n## Table 2 (" << experimentFormName(out.form) << " form): target [" << plan.target1.x() << ", " << plan.target1.y() << ", " << plan.target1.z()
        << "] mm, " << plan.runs << " runs per solver\n\n"
        << "Times in ms (SolveResult::time_ms), errors in mm. Outliers by the 1.5-IQR rule (MATLAB boxplot "
           "whiskers), quartiles by MATLAB's prctile.\n\n"
@@ -202,7 +215,7 @@ std::string markdownTables(const ExperimentOutputs& out) {
     }
   }
   if (out.ran2) {
-    os << "\n## Table 3: line [10t, 0, 360 - 10t] mm, t = 0.." << plan.points - 1 << ", " << plan.runs_per_point
+    os << "\n## Table 3 (" << experimentFormName(out.form) << " form): line [10t, 0, 360 - 10t] mm, t = 0.." << plan.points - 1 << ", " << plan.runs_per_point
        << (plan.runs_per_point == 1 ? " solve" : " solves") << " per point and solver\n\n"
        << "| solver | mean time (ms), arcik | mean time (ms), paper | mean error (mm), arcik "
           "| mean error (mm), paper | max error (mm), arcik | solves <= "
@@ -218,6 +231,55 @@ std::string markdownTables(const ExperimentOutputs& out) {
   return os.str();
 }
 
+std::string markdownFormComparison(const ExperimentOutputs& canonical, const ExperimentOutputs& paper) {
+  std::ostringstream os;
+  os << "# Paper experiments 1 and 2: both readings beside the paper\n\n"
+     << "- " << formLine(canonical) << "\n- " << formLine(paper) << "\n\n"
+     << "Population " << canonical.plan->population << ", " << canonical.plan->iterations
+     << " iterations (no early stop); base seed " << canonical.plan->seed << ". Machine: " << canonical.conditions.machine
+     << (canonical.conditions.cpu.empty() ? "" : "; " + canonical.conditions.cpu)
+     << ". Paper: MATLAB R2016a, Xeon E5-1620.\n";
+  auto find = [](const std::vector<SolverSummary>& sums, const std::string& name) -> const SolverSummary* {
+    for (const auto& s : sums)
+      if (s.solver == name) return &s;
+    return nullptr;
+  };
+  auto cells = [](const SolverSummary* s) {
+    return s ? ms(s->time_ms.mean) + " | " + mm(s->error_mm.mean) + " | " + mm(s->error_mm.min) + " | " +
+                   mm(s->error_mm.max)
+             : std::string("- | - | - | -");
+  };
+  if (canonical.ran1 && paper.ran1) {
+    os << "\n## Table 2: target [60, 60, 270] mm, " << canonical.plan->runs
+       << " runs per solver: mean time (ms), mean / min / max error (mm)\n\n"
+       << "| solver | paper: time | mean err | min err | max err | canonical: time | mean err | min err | max err "
+          "| paper form: time | mean err | min err | max err |\n"
+       << "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
+    for (const auto& name : canonical.plan->solvers) {
+      const auto* p = paper2(name);
+      os << "| " << name << " | "
+         << (p ? fmt("%.2f", p->time_mean) + " | " + fmt("%.5f", p->error_mean) + " | " + fmt("%.5f", p->error_min) +
+                     " | " + fmt("%.5f", p->error_max)
+               : std::string("- | - | - | -"))
+         << " | " << cells(find(canonical.sum1, name)) << " | " << cells(find(paper.sum1, name)) << " |\n";
+    }
+  }
+  if (canonical.ran2 && paper.ran2) {
+    os << "\n## Table 3: line [10t, 0, 360 - 10t] mm, t = 0.." << canonical.plan->points - 1
+       << ": mean time (ms), mean / min / max error (mm)\n\n"
+       << "| solver | paper: time | mean err | canonical: time | mean err | min err | max err "
+          "| paper form: time | mean err | min err | max err |\n"
+       << "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
+    for (const auto& name : canonical.plan->solvers) {
+      const auto* p = paper3(name);
+      os << "| " << name << " | "
+         << (p ? fmt("%.1f", p->time_mean) + " | " + fmt("%.4f", p->error_mean) : std::string("- | -")) << " | "
+         << cells(find(canonical.sum2, name)) << " | " << cells(find(paper.sum2, name)) << " |\n";
+    }
+  }
+  return os.str();
+}
+
 nlohmann::json resultsJson(const ExperimentOutputs& out) {
   const ExperimentPlan& plan = *out.plan;
   const RunConditions& c = out.conditions;
@@ -227,6 +289,8 @@ nlohmann::json resultsJson(const ExperimentOutputs& out) {
                      {"date_utc", c.date_utc},         {"arcik_version", c.arcik_version},
                      {"command_line", c.command_line}, {"robot", out.robot->name()},
                      {"exp1_wall_s", c.exp1_wall_s},   {"exp2_wall_s", c.exp2_wall_s}};
+  j["form"] = experimentFormName(out.form);
+  j["robot_rotation"] = rotationConventionName(out.robot->rotation());
   j["budget"] = {{"population", plan.population},
                  {"iterations", plan.iterations},
                  {"stop_at_tolerance", false},
@@ -242,12 +306,14 @@ nlohmann::json resultsJson(const ExperimentOutputs& out) {
   }
   j["solver_params"] = params;
   if (out.ran1)
-    j["experiment1"] = {{"target", {plan.target1.x(), plan.target1.y(), plan.target1.z()}},
+    j["experiment1"] = {{"form", experimentFormName(out.form)},
+                        {"target", {plan.target1.x(), plan.target1.y(), plan.target1.z()}},
                         {"runs", plan.runs},
                         {"summaries", summariesJson(out.sum1)},
                         {"records", recordsJson(*out.robot, out.exp1)}};
   if (out.ran2)
-    j["experiment2"] = {{"line", "[10t, 0, 360 - 10t]"},
+    j["experiment2"] = {{"form", experimentFormName(out.form)},
+                        {"line", "[10t, 0, 360 - 10t]"},
                         {"points", plan.points},
                         {"runs_per_point", plan.runs_per_point},
                         {"summaries", summariesJson(out.sum2)},

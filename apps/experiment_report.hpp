@@ -32,9 +32,17 @@ RunConditions currentConditions();
 std::string experiment1Csv(const Robot& robot, const std::vector<SolveRecord>& records);
 std::string experiment2Csv(const Robot& robot, const std::vector<SolveRecord>& records);
 
+// Which reading of the paper a run used (docs/experiments.md, "Two readings of the paper").
+//   canonical: Karaboga's ABC update, Yang's BA frequency, the Webster & Jones rotation;
+//   paper: the literal text: ABC update=paper (Eq. 2), BA frequency=paper (Eq. 6), the robot's
+//     rotation rot(u, theta) (Eqs. 13-14, RotationConvention::paper).
+enum class ExperimentForm { canonical, paper };
+const char* experimentFormName(ExperimentForm f);
+
 struct ExperimentOutputs {
+  ExperimentForm form = ExperimentForm::canonical;
   const ExperimentPlan* plan = nullptr;
-  const Robot* robot = nullptr;
+  const Robot* robot = nullptr;  // robot->rotation() is the form's convention
   bool ran1 = false, ran2 = false;
   std::vector<SolveRecord> exp1, exp2;
   std::vector<SolverSummary> sum1, sum2;
@@ -43,7 +51,11 @@ struct ExperimentOutputs {
 
 // Table 2 and Table 3 as Markdown, each of arcik's rows followed by the paper's.
 std::string markdownTables(const ExperimentOutputs& out);
-// Conditions, plan, summaries, every record and the paper's reference numbers.
+// Conditions, plan, summaries, every record and the paper's reference numbers; the form at the
+// top ("form", "robot_rotation") and in each experiment's table.
 nlohmann::json resultsJson(const ExperimentOutputs& out);
+// Both forms' Table 2 and Table 3 beside the paper's numbers, one row per solver (tables.md of
+// `--form both`).
+std::string markdownFormComparison(const ExperimentOutputs& canonical, const ExperimentOutputs& paper);
 
 }  // namespace arcik

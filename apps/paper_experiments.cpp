@@ -1,5 +1,6 @@
 // paper_experiments: reproduces experiments 1 and 2 of Djedili et al. (sections 4.1, 4.2) for
-// every solver of the factory, writes tables, records and figures. See docs/experiments.md.
+// every registered solver, writes tables, records and figures, in the canonical form, the
+// paper's literal reading (--form paper) or both. See docs/experiments.md.
 //
 // Exit codes: 0 success (also when only the figures failed), 1 a run-time failure (files),
 // 2 bad input.
@@ -20,6 +21,7 @@
 #include <map>
 #include <iostream>
 #include <set>
+#include <utility>
 #include <sys/wait.h>
 
 #include "arcik/errors.hpp"
@@ -43,15 +45,16 @@ std::string lower(std::string s) {
 // Progress on stderr: one updating line on a terminal, a line per solver otherwise.
 class Progress {
  public:
-  explicit Progress(bool quiet) : quiet_(quiet), tty_(::isatty(::fileno(stderr)) != 0) {}
+  Progress(bool quiet, std::string prefix)
+      : quiet_(quiet), tty_(::isatty(::fileno(stderr)) != 0), prefix_(std::move(prefix)) {}
   void operator()(int experiment, const std::string& solver, int done, int total) const {
     if (quiet_) return;
     const char* unit = experiment == 1 ? "run" : "solve";
     if (tty_) {
-      std::fprintf(stderr, "\rexp%d %s %s %d/%d ", experiment, solver.c_str(), unit, done, total);
+      std::fprintf(stderr, "\r%sexp%d %s %s %d/%d ", prefix_.c_str(), experiment, solver.c_str(), unit, done, total);
       if (done == total) std::fputc('\n', stderr);
     } else if (done == total) {
-      std::fprintf(stderr, "exp%d %s: %d/%d %ss done\n", experiment, solver.c_str(), done, total, unit);
+      std::fprintf(stderr, "%sexp%d %s: %d/%d %ss done\n", prefix_.c_str(), experiment, solver.c_str(), done, total, unit);
     }
     std::fflush(stderr);
   }
@@ -61,6 +64,7 @@ class Progress {
 
  private:
   bool quiet_, tty_;
+  std::string prefix_;  // the form, when both run
 };
 
 // Draws the figures with scripts/plot_experiments.py. Returns the exit status for a stop
@@ -107,6 +111,11 @@ int run(int argc, char** argv) {
   std::string out_dir = "out/experiments";
   bool no_figures = false, quiet = false, list = false, no_warm_up = false;
   app.add_option("--experiment", experiment, "1, 2 or all")->capture_default_str();
+  std::string form_text = "canonical";
+  app.add_option("--form", form_text,
+                 "canonical (Karaboga's ABC, Yang's BA, the Webster & Jones rotation), paper (the paper's literal "
+                 "Eq. 2, Eq. 6 and rot(u, theta)) or both (OUT/canonical, OUT/paper and both side by side)")
+      ->capture_default_str();
   app.add_option("--runs", runs_text, "experiment 1: solves per solver (paper: 50)")->capture_default_str();
   app.add_option("--points", points_text, "experiment 2: line points t = 0..N-1 (default 11: t = 0..10)")
       ->capture_default_str();
@@ -139,6 +148,9 @@ int run(int argc, char** argv) {
   experiment = lower(experiment);
   if (experiment != "1" && experiment != "2" && experiment != "all")
     throw BadInput("--experiment: must be 1, 2 or all (got '" + experiment + "')");
+  form_text = lower(form_text);
+  if (form_text != "canonical" && form_text != "paper" && form_text != "both")
+    throw BadInput("--form: must be canonical, paper or both (got '" + form_text.substr(0, 64) + "')");
   // Strict numbers (no wrapping, clamping, exponents or hex). Every record is held until the
   // end, so the counts are bounded: at most kMaxSolves solves per solver and experiment.
   using arcik::app::parseInt;
@@ -184,64 +196,127 @@ int run(int argc, char** argv) {
       throw BadInput("--param " + std::string(e.what()) + " (solver " + s + ")");
     }
   }
+  // The paper form sets these itself; a --param for them would make "paper" mean something else.
+  if (form_text != "canonical")
+    for (const auto& [s, key] : {std::pair<std::string, std::string>{"abc", "update"}, {"ba", "frequency"}}) {
+      const auto it = solver_params.find(s);
+      if (it != solver_params.end() && it->second.count(key))
+        throw BadInput("--param " + key + ": --form " + form_text + " sets " + s + "'s " + key +
+                       " (paper form: paper); give it only with --form canonical");
+    }
 
-  arcik::ExperimentPlan plan;
-  plan.solvers = solvers;
-  plan.params = solver_params;
-  plan.seed = seed;
-  plan.population = population;
-  plan.iterations = iterations;
-  plan.runs = runs;
-  plan.points = points;
-  plan.runs_per_point = runs_per_point;
-  plan.warm_up = !no_warm_up;
-  plan.validate();
+  // One plan per form: the paper form sets ABC's update and BA's frequency to the paper's
+  // (Eqs. 2 and 6) and gives the robot the paper's rotation (Eqs. 13-14).
+  std::vector<arcik::ExperimentForm> forms;
+  if (form_text != "paper") forms.push_back(arcik::ExperimentForm::canonical);
+  if (form_text != "canonical") forms.push_back(arcik::ExperimentForm::paper);
+  struct FormRun {
+    arcik::ExperimentForm form;
+    std::string dir;
+    arcik::ExperimentPlan plan;
+    arcik::Robot robot;
+    arcik::ExperimentOutputs out;
+  };
+  std::vector<FormRun> form_runs;
+  const arcik::Robot canonical_robot = arcik::dcmSCdcr();
+  for (const auto form : forms) {
+    arcik::ExperimentPlan plan;
+    plan.solvers = solvers;
+    plan.params = solver_params;
+    if (form == arcik::ExperimentForm::paper) {
+      for (const auto& s : solvers) {
+        if (s == "abc") plan.params[s].insert_or_assign("update", "paper");      // Eq. 2
+        if (s == "ba") plan.params[s].insert_or_assign("frequency", "paper");  // Eq. 6
+      }
+    }
+    plan.seed = seed;
+    plan.population = population;
+    plan.iterations = iterations;
+    plan.runs = runs;
+    plan.points = points;
+    plan.runs_per_point = runs_per_point;
+    plan.warm_up = !no_warm_up;
+    plan.validate();
+    const arcik::RotationConvention rotation = form == arcik::ExperimentForm::paper
+                                                   ? arcik::RotationConvention::paper
+                                                   : arcik::RotationConvention::webster_jones;
+    const std::string dir = forms.size() == 1 ? out_dir : out_dir + "/" + arcik::experimentFormName(form);
+    form_runs.push_back(FormRun{form, dir, std::move(plan),
+                                arcik::Robot(canonical_robot.sections(), canonical_robot.name(), rotation), {}});
+  }
 
   // Every output checked before the work (docs/errors.md E30-E32).
   std::vector<arcik::OutputSpec> outputs;
   const std::string dir_label = "--out-dir file";
-  if (experiment != "2") outputs.push_back({out_dir + "/exp1_runs.csv", dir_label});
-  if (experiment != "1") outputs.push_back({out_dir + "/exp2_points.csv", dir_label});
-  outputs.push_back({out_dir + "/results.json", dir_label});
-  outputs.push_back({out_dir + "/tables.md", dir_label});
-  if (!no_figures)
-    for (const char* f : {"fig2_time_boxplot.png", "fig2_error_boxplot.png", "fig3_line_time.png", "fig4_line_error.png"})
-      outputs.push_back({out_dir + "/" + f, dir_label});
+  for (const auto& fr : form_runs) {
+    if (experiment != "2") outputs.push_back({fr.dir + "/exp1_runs.csv", dir_label});
+    if (experiment != "1") outputs.push_back({fr.dir + "/exp2_points.csv", dir_label});
+    outputs.push_back({fr.dir + "/results.json", dir_label});
+    outputs.push_back({fr.dir + "/tables.md", dir_label});
+    if (!no_figures)
+      for (const char* f : {"fig2_time_boxplot.png", "fig2_error_boxplot.png", "fig3_line_time.png", "fig4_line_error.png"})
+        outputs.push_back({fr.dir + "/" + f, dir_label});
+  }
+  if (form_runs.size() > 1) {
+    outputs.push_back({out_dir + "/results.json", dir_label});
+    outputs.push_back({out_dir + "/tables.md", dir_label});
+  }
   arcik::app::prepareOutputs(outputs, {arcik::app::scriptPath("plot_experiments.py")});
 
-  const arcik::Robot robot = arcik::dcmSCdcr();
-  arcik::ExperimentOutputs out;
-  out.plan = &plan;
-  out.robot = &robot;
-  out.ran1 = experiment != "2";
-  out.ran2 = experiment != "1";
-  out.conditions = arcik::currentConditions();
-  for (int i = 0; i < argc; ++i) out.conditions.command_line += (i ? " " : "") + std::string(argv[i]);
+  std::string command_line;
+  for (int i = 0; i < argc; ++i) command_line += (i ? " " : "") + std::string(argv[i]);
+  for (auto& fr : form_runs) {
+    arcik::ExperimentOutputs& out = fr.out;
+    out.form = fr.form;
+    out.plan = &fr.plan;
+    out.robot = &fr.robot;
+    out.ran1 = experiment != "2";
+    out.ran2 = experiment != "1";
+    out.conditions = arcik::currentConditions();
+    out.conditions.command_line = command_line;
 
-  const Progress progress(quiet);
-  auto report = [&](int e, const std::string& s, int d, int t) { progress(e, s, d, t); };
-  if (out.ran1) {
-    const auto t0 = std::chrono::steady_clock::now();
-    out.exp1 = arcik::runExperiment1(robot, plan, report);
-    out.conditions.exp1_wall_s = secondsSince(t0);
-    out.sum1 = arcik::summarizeBySolver(out.exp1, plan.solvers, plan.tolerance_mm);
-  }
-  if (out.ran2) {
-    const auto t0 = std::chrono::steady_clock::now();
-    out.exp2 = arcik::runExperiment2(robot, plan, report);
-    out.conditions.exp2_wall_s = secondsSince(t0);
-    out.sum2 = arcik::summarizeBySolver(out.exp2, plan.solvers, plan.tolerance_mm);
-  }
+    const Progress progress(quiet, form_runs.size() > 1 ? std::string(arcik::experimentFormName(fr.form)) + " " : "");
+    auto report = [&](int e, const std::string& s, int d, int t) { progress(e, s, d, t); };
+    if (out.ran1) {
+      const auto t0 = std::chrono::steady_clock::now();
+      out.exp1 = arcik::runExperiment1(fr.robot, fr.plan, report);
+      out.conditions.exp1_wall_s = secondsSince(t0);
+      out.sum1 = arcik::summarizeBySolver(out.exp1, fr.plan.solvers, fr.plan.tolerance_mm);
+    }
+    if (out.ran2) {
+      const auto t0 = std::chrono::steady_clock::now();
+      out.exp2 = arcik::runExperiment2(fr.robot, fr.plan, report);
+      out.conditions.exp2_wall_s = secondsSince(t0);
+      out.sum2 = arcik::summarizeBySolver(out.exp2, fr.plan.solvers, fr.plan.tolerance_mm);
+    }
 
-  const std::string tables = arcik::markdownTables(out);
-  if (out.ran1) arcik::writeFileAtomically(out_dir + "/exp1_runs.csv", arcik::experiment1Csv(robot, out.exp1));
-  if (out.ran2) arcik::writeFileAtomically(out_dir + "/exp2_points.csv", arcik::experiment2Csv(robot, out.exp2));
-  arcik::writeFileAtomically(out_dir + "/results.json", arcik::app::jsonText(arcik::resultsJson(out)) + "\n");
-  arcik::writeFileAtomically(out_dir + "/tables.md", tables);
-  std::cout << tables << std::flush;
-  progress.note(std::string("wrote ") + (out.ran1 ? "exp1_runs.csv, " : "") + (out.ran2 ? "exp2_points.csv, " : "") +
-                "results.json, tables.md in " + out_dir);
-  return no_figures ? 0 : makeFigures(out_dir, out.ran1, out.ran2, quiet);
+    const std::string tables = arcik::markdownTables(out);
+    if (out.ran1) arcik::writeFileAtomically(fr.dir + "/exp1_runs.csv", arcik::experiment1Csv(fr.robot, out.exp1));
+    if (out.ran2) arcik::writeFileAtomically(fr.dir + "/exp2_points.csv", arcik::experiment2Csv(fr.robot, out.exp2));
+    arcik::writeFileAtomically(fr.dir + "/results.json", arcik::app::jsonText(arcik::resultsJson(out)) + "\n");
+    arcik::writeFileAtomically(fr.dir + "/tables.md", tables);
+    if (form_runs.size() == 1) std::cout << tables << std::flush;
+    progress.note(std::string("wrote ") + (out.ran1 ? "exp1_runs.csv, " : "") + (out.ran2 ? "exp2_points.csv, " : "") +
+                  "results.json, tables.md in " + fr.dir);
+  }
+  if (form_runs.size() > 1) {
+    // Both forms: each form's files in its own directory, the two side by side at the top.
+    const std::string tables = arcik::markdownFormComparison(form_runs[0].out, form_runs[1].out);
+    nlohmann::json j;
+    j["forms"] = nlohmann::json::array();
+    for (const auto& fr : form_runs) {
+      j["forms"].push_back(arcik::experimentFormName(fr.form));
+      j[arcik::experimentFormName(fr.form)] = arcik::resultsJson(fr.out);
+    }
+    arcik::writeFileAtomically(out_dir + "/results.json", arcik::app::jsonText(j) + "\n");
+    arcik::writeFileAtomically(out_dir + "/tables.md", tables);
+    std::cout << tables << std::flush;
+    Progress(quiet, "").note("wrote results.json, tables.md (both forms) in " + out_dir);
+  }
+  if (no_figures) return 0;
+  for (const auto& fr : form_runs)
+    if (const int code = makeFigures(fr.dir, fr.out.ran1, fr.out.ran2, quiet)) return code;
+  return 0;
 }
 
 }  // namespace

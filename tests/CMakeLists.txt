@@ -54,6 +54,12 @@ if(TARGET paper_experiments)
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/apps/check_bad_input.cmake)
   set_tests_properties(paper_experiments_bad_input PROPERTIES LABELS experiments)
 
+  # --form canonical | paper | both: the paper's literal reading, recorded in every table.
+  add_test(NAME paper_experiments_forms
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/apps/check_forms.sh $<TARGET_FILE:paper_experiments>
+                   ${CMAKE_BINARY_DIR}/paper_forms)
+  set_tests_properties(paper_experiments_forms PROPERTIES LABELS experiments TIMEOUT 300)
+
   # The figures need Debian's matplotlib behind /usr/bin/python3; without it the test is not added.
   execute_process(COMMAND /usr/bin/python3 -c "import matplotlib, numpy"
                   RESULT_VARIABLE ARCIK_HAVE_MATPLOTLIB OUTPUT_QUIET ERROR_QUIET)
@@ -150,7 +156,9 @@ set_tests_properties(include_layers include_layers_self_test PROPERTIES LABELS l
 # plan_scene --list-solvers, and a solver registered by a program of one's own
 # (registered_solver_apps.cpp, over program_mains.hpp) run by name through both.
 if(TARGET arcik_plan_scene AND TARGET arcik_paper_experiments)
-  add_executable(registered_solver_apps apps/registered_solver_apps.cpp)
+  add_executable(registered_solver_apps apps/registered_solver_apps.cpp
+                                        ${PROJECT_SOURCE_DIR}/docs/examples/differential_evolution.cpp)
+  target_include_directories(registered_solver_apps PRIVATE ${PROJECT_SOURCE_DIR}/docs/examples)
   target_link_libraries(registered_solver_apps PRIVATE arcik_plan_scene arcik_paper_experiments)
   target_compile_options(registered_solver_apps PRIVATE -Wall -Wextra -Wpedantic)
   add_test(NAME solver_params_cli

@@ -11,6 +11,7 @@ set(cases
   "--population|1"
   "--iterations|0"
   "--experiment|3"
+  "--form|papr"
   "--runs|many"
   "--no-such-option")
 file(REMOVE_RECURSE ${DIR})
