@@ -43,6 +43,11 @@ constexpr int kExitNoSolution = 3;
 // --runs above this is refused: every run's result (~0.5 KB) is held for the summary.
 constexpr int kMaxRuns = 1000000;
 
+std::string lower(std::string s) {
+  std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return std::tolower(c); });
+  return s;
+}
+
 using arcik::app::BadInput;
 
 // Progress on stderr for several runs: one updating line on a terminal, else a line per 10%.

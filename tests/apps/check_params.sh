@@ -3,7 +3,8 @@
 # scenes (docs/solvers.md "Parameters", docs/plan_scene.md): --param over the scene's params,
 # bad keys and values exit 2 with one line naming the key, plan_scene --list-solvers, the JSON
 # records of every parameter, and a solver registered by a program of one's own
-# (TESTBIN/registered_solver_apps) run by name through plan_scene and paper_experiments.
+# (TESTBIN/registered_solver_apps: a toy random search and the docs' differential evolution,
+# "de") run by name through plan_scene and paper_experiments.
 set -u
 BIN=$1 TESTBIN=$2 SOURCE=$3 DIR=$4
 PY=/usr/bin/python3
@@ -98,6 +99,31 @@ json s.json "d['solver'] == 'random_search' and d['solver_params'] == {'samples'
   --out-dir user_exp >/dev/null 2>err.txt || fail "registered: paper_experiments: $(cat err.txt)"
 json user_exp/results.json "d['solvers'] == ['random_search', 'pso'] and d['solver_params']['random_search'] == {'samples': 2}"
 json user_exp/results.json "all(r['solver'] in ('random_search', 'pso') for r in d['experiment1']['records'])"
+# The docs' example, differential evolution, registered as "de" with its DeParams described.
+grep -q '^de: Differential evolution DE/rand/1/bin (Storn & Price 1997).*parameters: weight, crossover$' user_list.txt \
+  || fail "registered: de not listed with its parameters: $(cat user_list.txt)"
+sed 's/^  population: 2$/  population: 8/; s/^  iterations: 1$/  iterations: 5/' "$TINY" >de.yaml
+grep -q 'population: 8' de.yaml || fail "de.yaml not written"
+ran "$USER_PROG" plan_scene de.yaml --quiet --no-figure --out de.json --solver de --param weight=0.7
+json de.json "d['solver'] == 'de' and d['solver_params'] == {'weight': 0.7, 'crossover': 0.9}"
+json de.json "d['runs'][0]['evaluations'] >= 8 and d['runs'][0]['error_mm'] >= 0"
+refused "--param crossover: must be in [0, 1] (got 1.5)" \
+  "$USER_PROG" plan_scene de.yaml --quiet --out x.json --solver de --param crossover=1.5
+refused "--param weight: must be in (0, 2] (got 0)" \
+  "$USER_PROG" plan_scene de.yaml --quiet --out x.json --solver de --param weight=0
+"$USER_PROG" paper_experiments --solvers abc,de --param crossover=0.8 --runs 3 --points 2 --population 8 --iterations 5 \
+  --no-figures --quiet --no-warm-up --out-dir de_exp >de_tables.md 2>err.txt || fail "registered: paper_experiments de: $(cat err.txt)"
+json de_exp/results.json "d['solvers'] == ['abc', 'de'] and d['solver_params']['de'] == {'weight': 0.5, 'crossover': 0.8}"
+json de_exp/results.json "sum(r['solver'] == 'de' for r in d['experiment1']['records']) == 3"
+json de_exp/results.json "sum(r['solver'] == 'de' for r in d['experiment2']['records']) == 2"
+json de_exp/results.json "[s['solver'] for s in d['experiment1']['summaries']] == ['abc', 'de']"
+grep -q '^| de | arcik |' de_tables.md || fail "registered: Table 2 has no de row"
+# The paper form applies to the built-ins it names and runs de on the paper's robot.
+"$USER_PROG" paper_experiments --form paper --solvers de,ba --runs 2 --points 2 --population 8 --iterations 5 \
+  --no-figures --quiet --no-warm-up --out-dir de_paper >/dev/null 2>err.txt || fail "registered: de --form paper: $(cat err.txt)"
+json de_paper/results.json "d['form'] == 'paper' and d['robot_rotation'] == 'paper' and d['solver_params']['ba']['frequency'] == 'paper'"
+json de_paper/results.json "d['solver_params']['de'] == {'weight': 0.5, 'crossover': 0.9}"
 # The programs themselves do not know it.
+refused "unknown solver 'de'" "$PLAN" "$TINY" --quiet --out x.json --solver de
 refused "unknown solver 'random_search'" "$PLAN" "$TINY" --quiet --out x.json --solver random_search
 echo "check_params: all passed"
