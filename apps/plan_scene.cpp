@@ -50,11 +50,6 @@ std::string lower(std::string s) {
 
 using arcik::app::BadInput;
 
-std::string lower(std::string s) {
-  std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return std::tolower(c); });
-  return s;
-}
-
 // Progress on stderr for several runs: one updating line on a terminal, else a line per 10%.
 class Progress {
  public:
