@@ -16,7 +16,7 @@ namespace {
 
 // The paper's Table 2 (Djedili et al., section 4.1: MATLAB R2016a, Xeon E5-1620, 20 agents x 80
 // iterations, 50 runs, target [60, 60, 270] mm). PSO's garbled "01.45" and ".27.37" read as
-// 1.45 and 27.37 ms (NOTES.md).
+// 1.45 and 27.37 ms.
 struct PaperTable2Row {
   const char* solver;
   double time_min, error_min, time_mean, error_mean, time_max, error_max;

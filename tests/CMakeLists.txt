@@ -145,6 +145,10 @@ endif()
 add_test(NAME include_layers COMMAND python3 ${PROJECT_SOURCE_DIR}/scripts/check_layers.py ${PROJECT_SOURCE_DIR})
 add_test(NAME include_layers_self_test COMMAND python3 ${PROJECT_SOURCE_DIR}/scripts/check_layers.py --self-test)
 set_tests_properties(include_layers include_layers_self_test PROPERTIES LABELS layers)
+# Code comments (docs/architecture.md): no issue numbers, and every file a comment names exists.
+add_test(NAME code_comments COMMAND python3 ${PROJECT_SOURCE_DIR}/scripts/check_comments.py ${PROJECT_SOURCE_DIR})
+add_test(NAME code_comments_self_test COMMAND python3 ${PROJECT_SOURCE_DIR}/scripts/check_comments.py --self-test)
+set_tests_properties(code_comments code_comments_self_test PROPERTIES LABELS docs)
 
 # Solver parameters by name (docs/solvers.md): --param and scenes' params in both programs,
 # plan_scene --list-solvers, and a solver registered by a program of one's own

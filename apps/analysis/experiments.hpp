@@ -5,7 +5,7 @@
 //
 // Experiment 1: target [60, 60, 270] mm, `runs` independent solves per solver (paper: 50).
 // Experiment 2: the line [10t, 0, 360 - 10t] mm, t = 0 .. points - 1 (paper: range not given,
-//               arcik: 11 points, t = 0..10, see NOTES.md), `runs_per_point` solves per point.
+//               arcik: 11 points, t = 0..10, see docs/experiments.md), `runs_per_point` solves per point.
 // Both are random searches as in the paper: no solve is seeded with the straight start pose or
 // with the previous point's solution (SolveOptions::initial_guess stays empty).
 

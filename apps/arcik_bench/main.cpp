@@ -1,4 +1,4 @@
-// arcik_bench: the performance figures of docs/performance.md in one run (issue 5).
+// arcik_bench: the performance figures of docs/performance.md in one run.
 //   arcik_bench                       # full run, markdown on stdout
 //   arcik_bench --out results.md      # also written to a file (atomically)
 //   arcik_bench --json results.json   # the figures as numbers (scripts/plot_bench.py draws them)

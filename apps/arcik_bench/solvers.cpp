@@ -18,8 +18,8 @@ void runSolvers(Context& ctx) {
   for (const auto& name : names) solvers.push_back(makeSolver(name));
   std::vector<std::vector<double>> times(names.size()), evals(names.size()), errors(names.size());
   // The FK cost the overhead is measured against, timed between the solves (a solve's worth:
-  // 81 batches of 20 configurations), so that the machine's drift between sections (10-30 %
-  // here) does not enter the ratio.
+  // 81 batches of 20 configurations), so that the machine's drift between sections does
+  // not enter the ratio.
   const Robot& robot = problem.robot();
   detail::Rng rng(ctx.seed);
   Eigen::MatrixXd population(robot.numVariables(), 20);

@@ -30,7 +30,7 @@ struct MeshGeometry {
 struct CollisionWorld::Impl {
   std::vector<std::unique_ptr<const MeshGeometry>> mesh;  // null for primitives; read-only
   std::vector<Eigen::Isometry3d> inverse_pose;
-  // Capsule and cylinder axes as world segments (closed-form narrow phase and bounds).
+  // Capsule and cylinder axes as world segments (narrow phase and bounds).
   std::vector<Eigen::Vector3d> p0, p1;
 };
 
@@ -255,8 +255,9 @@ PairDistance meshDistance(const MeshGeometry& m, const Eigen::Isometry3d& pose, 
 
 namespace {
 
-// Capsule vs a convex primitive through its closed-form signed distance function, in the
-// obstacle's frame: min over the capsule's axis of sd, minus the capsule radius (exact when
+// Capsule vs a convex primitive through its signed distance function (closed form), in the
+// obstacle's frame: min over the capsule's axis of sd by golden section
+// (detail::minimiseAlongSegment), minus the capsule radius (exact when
 // separated; when penetrating, the depth of the deepest axis point, a lower bound of the
 // translation depth).
 template <class Surface>

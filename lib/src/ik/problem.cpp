@@ -72,12 +72,10 @@ void IkProblem::positionObjectives(const Eigen::Ref<const Eigen::MatrixXd>& q, W
   if (ws.column.size() != q.rows()) ws.column.resize(q.rows());
   auto tips = ws.tips.leftCols(n);
   // The batched FK works in blocks of 4 SIMD vectors whose cost is mostly latency: a short last
-  // vector costs about as much as a full one. With 4 lanes, a block of 1 to 4 configurations
-  // costs about as much as 4 scalar tips (measured on the benchmark machine), so a tail of at
-  // most 3 past a multiple of 16 (GA's 16 + 2 children) is cheaper with tipPosition, column by
-  // column; with 8 lanes (AVX-512) only a tail of 1 past a multiple of 8 is (171 ns for 17
-  // configurations batched, 139 + 24 ns for 16 batched and one scalar). The 2-lane (SSE2) build
-  // uses the 4-lane rule, which was not measured for it.
+  // vector costs about as much as a full one. So a short tail is cheaper with tipPosition,
+  // column by column: with 4 lanes a tail of at most 3 past a multiple of 16 (GA's 16 + 2
+  // children), with 8 lanes (AVX-512) a tail of 1 past a multiple of 8; the 2-lane (SSE2) build
+  // uses the 4-lane rule (the measurements: docs/performance.md).
   const bool lanes8 = detail::fkWidestLanes() == 8;
   const Eigen::Index rest = n % (lanes8 ? 8 : 16);
   const Eigen::Index tail = rest <= (lanes8 ? 1 : 3) ? rest : 0;

@@ -296,10 +296,9 @@ ARCIK_INLINE void tipBlock(const Robot& robot, const double* q, Eigen::Index str
     // One vector store per variable, not a call to memset (std::fill became one).
     if (count < nv * kLanes)
       for (int j = 0; j < nvar; ++j) detail::storeLanes(stage + j * kBlock + (nv - 1) * kLanes, D{});
-    // The range checks are made on the scalars as they are copied. Loading the staged vectors
-    // back for them at once waited for the scalar stores (a vector load is not forwarded from
-    // several stores) and cost about a tenth of a block here (8 lanes, 16 configurations: 137
-    // -> 124 ns; PSO 6 % and ABC 4 % faster).
+    // The range checks are made on the scalars as they are copied: loading the staged vectors
+    // back for them would wait for the scalar stores (a vector load is not forwarded from
+    // several stores; docs/performance.md).
     double limit[kMaxStaged];
     for (int k = 0; k < ns; ++k) {
       limit[robot.thetaIndex(k)] = kQuarterMax;

@@ -2,13 +2,14 @@
 // Obstacles turned into collision geometry once, then shared read-only between threads, and
 // the robot checker that queries them with per-thread scratch.
 //
-// Narrow phase: sphere, capsule, box and cylinder obstacles against the robot's capsules in
-// closed form (segment-segment distances; the convex signed distance function of boxes and
-// cylinders minimised along the capsule axis): exact, allocation-free, and robust where FCL
-// 0.7's libccd GJK is not (Debian's libfcl keeps its assertions, and GJK aborts the process on
-// some touching configurations). Meshes: FCL's BVH (fcl::BVHModel<OBBRSS>) traversed by arcik
-// with its OBBs as lower bounds, the leaves by an exact segment-triangle distance; no FCL
-// distance or collision query is ever called, so no input can reach libccd.
+// Narrow phase: arcik's own exact distances, allocation-free. Spheres and capsules against the
+// robot's capsules in closed form (segment-segment closest points, Ericson 2005, 5.1.9); boxes
+// and cylinders by a 1-D minimisation: their convex signed distance function minimised along
+// the capsule axis by golden-section search (to ~1e-12 mm, docs/collision.md). Meshes: FCL's
+// BVH (fcl::BVHModel<OBBRSS>) is the only part of FCL used: arcik traverses it with its OBBs as
+// lower bounds and computes the leaves by an exact segment-triangle distance. No FCL distance
+// or collision query is called, so no input reaches FCL 0.7's libccd GJK, which Debian builds
+// with its assertions on and which aborts the process on some touching configurations.
 // Broad phase: a static AabbTree over the obstacles' world boxes; self pairs: a bounding-box
 // tree over the capsule chain, rebuilt per query in the Scratch.
 // FCL types never appear in this header (pimpl).
@@ -59,8 +60,9 @@ class CollisionWorld {
   const Aabb& bounds(int i) const { return tree_.box(i); }
   const AabbTree& broadPhase() const { return tree_; }
 
-  // Signed distance between a capsule and obstacle i (closed form; meshes: the axis-triangle
-  // distance minus the radius, docs/collision.md). Exact, bit for bit the same, whenever it is
+  // Signed distance between a capsule and obstacle i (spheres, capsules: closed form; boxes,
+  // cylinders: minimised along the axis; meshes: the axis-triangle distance minus the radius;
+  // docs/collision.md). Exact, bit for bit the same, whenever it is
   // below `bound`; otherwise a value >= bound (kInfinity when a mesh holds nothing below it):
   // a bound lets the mesh search prune.
   PairDistance distance(const Capsule& c, int i, double bound = kInfinity) const;

@@ -1,6 +1,6 @@
 #pragma once
 // Ant colony optimisation for continuous domains, ACO_R: Socha & Dorigo 2008 (EJOR 185:1155).
-// The paper's Eq. 3 is the discrete ACO rule; the IK variables are continuous (NOTES.md).
+// The paper's Eq. 3 is the discrete ACO rule; the IK variables are continuous (docs/solvers.md).
 //
 // A solution archive of k configurations sorted by objective; solution l (rank 1 = best) has
 // weight w_l = 1/(q k sqrt(2 pi)) exp(-(l-1)^2 / (2 q^2 k^2)). Each
@@ -22,8 +22,8 @@ struct AcoParams {
   // Locality of the search: small q favours the best-ranked solutions (Socha & Dorigo: 1e-4
   // with k = 50). With q k <= ~0.2 the rank-2 weight is below 1e-5 of the best's, so in effect
   // every ant is guided by the best solution, with k = 50 as with k = 20. Kept: on the paper's
-  // target (k = 20) it measured better than the q = 0.1-0.3 often used for small archives
-  // (200 seeds: 1 run above 0.5 mm with q = 1e-4, 9 with q = 0.1).
+  // target (k = 20) it did better than the q = 0.1-0.3 often used for small archives
+  // (docs/solvers.md).
   double q = 1e-4;
   // xi, the speed of convergence: the spread of the Gaussians relative to the archive's
   // mean distance (Socha & Dorigo: 0.85).

@@ -23,8 +23,7 @@ struct BatParams {
   double f_max = 2.0;        // highest pulse frequency (Yang 2010)
   double loudness = 1.0;     // A_i^0 of every bat; Yang 2010 suggests [1, 2] (section 3.2)
   // r_i^0 of every bat; Yang 2010 allows [0, 1], his code uses 0.5. 0.1 (more local walks,
-  // fewer repulsive flights) measured best on the paper's target: 0.5% of 1000 seeds above
-  // 0.5 mm against 5% with 0.5.
+  // fewer repulsive flights) is tuned on the paper's target (docs/solvers.md).
   double pulse_rate = 0.1;
   double alpha = 0.9;        // loudness decay A <- alpha A on acceptance (Yang 2010: alpha = 0.9)
   double gamma = 0.9;        // pulse-rate growth r = r0 (1 - exp(-gamma t)) (Yang 2010: gamma = 0.9)
@@ -32,7 +31,7 @@ struct BatParams {
   // Yang's code walks a fixed 0.001 randn, which presumes unit-scale variables; scaling by the
   // range makes the step unit-free. 0.01 of the preset's 4.19 rad range is +-0.042 rad at A = 1,
   // shrinking as the bats' loudness decays. Smaller steps get stuck in local minima more often,
-  // larger ones stall above 0.5 mm (measured on the paper's target, 1000 seeds).
+  // larger ones stall above 0.5 mm on the paper's target.
   double walk_scale = 0.01;
   enum class Frequency { yang, paper };
   // yang: f = f_min + (f_max - f_min) beta, beta in [0, 1] (Yang 2010, Eq. 2);
