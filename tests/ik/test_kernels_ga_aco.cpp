@@ -13,7 +13,7 @@
 #include <vector>
 
 #include "arcik/errors.hpp"
-#include "arcik/ik/closeness_term.hpp"
+#include "arcik/cost/closeness_term.hpp"
 #include "arcik/ik/search.hpp"
 #include "arcik/ik/solvers/aco.hpp"
 #include "arcik/ik/solvers/ga.hpp"

@@ -2,7 +2,7 @@
 #include <memory>
 
 #include "arcik/errors.hpp"
-#include "arcik/ik/closeness_term.hpp"
+#include "arcik/cost/closeness_term.hpp"
 #include "arcik/ik/solvers/levenberg_marquardt.hpp"
 #include "arcik/ik/solvers/pso_lm.hpp"
 #include "arcik/ik/rng.hpp"
