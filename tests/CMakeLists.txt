@@ -93,6 +93,11 @@ if(TARGET plan_scene)
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/apps/check_interrupt.sh $<TARGET_FILE:plan_scene>
                    ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/plan_scene_interrupt)
   set_tests_properties(plan_scene_interrupt PROPERTIES LABELS apps TIMEOUT 120)
+  # docs/scene_format.md: every yaml example loads, every quoted error message is plan_scene's.
+  add_test(NAME docs_scene_examples
+           COMMAND python3 ${PROJECT_SOURCE_DIR}/scripts/check_scene_examples.py $<TARGET_FILE:plan_scene>
+                   ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/docs_scene_examples)
+  set_tests_properties(docs_scene_examples PROPERTIES LABELS docs TIMEOUT 300)
   # The plotting scripts (docs/errors.md E38-E40): large scenes within 500 MB, interruption and
   # write failures leave nothing behind.
   if(ARCIK_HAVE_MATPLOTLIB EQUAL 0)
