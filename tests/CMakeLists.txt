@@ -99,6 +99,11 @@ if(TARGET plan_scene)
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/apps/check_interrupt.sh $<TARGET_FILE:plan_scene>
                    ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/plan_scene_interrupt)
   set_tests_properties(plan_scene_interrupt PROPERTIES LABELS apps TIMEOUT 120)
+  # docs/scene_format.md: every yaml example loads, every quoted error message is plan_scene's.
+  add_test(NAME docs_scene_examples
+           COMMAND python3 ${PROJECT_SOURCE_DIR}/scripts/check_scene_examples.py $<TARGET_FILE:plan_scene>
+                   ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/docs_scene_examples)
+  set_tests_properties(docs_scene_examples PROPERTIES LABELS docs TIMEOUT 300)
   # The plotting scripts (docs/errors.md E38-E40): large scenes within 500 MB, interruption and
   # write failures leave nothing behind.
   if(ARCIK_HAVE_MATPLOTLIB EQUAL 0)
@@ -151,6 +156,10 @@ endif()
 add_test(NAME include_layers COMMAND python3 ${PROJECT_SOURCE_DIR}/scripts/check_layers.py ${PROJECT_SOURCE_DIR})
 add_test(NAME include_layers_self_test COMMAND python3 ${PROJECT_SOURCE_DIR}/scripts/check_layers.py --self-test)
 set_tests_properties(include_layers include_layers_self_test PROPERTIES LABELS layers)
+# Code comments (docs/architecture.md): no issue numbers, and every file a comment names exists.
+add_test(NAME code_comments COMMAND python3 ${PROJECT_SOURCE_DIR}/scripts/check_comments.py ${PROJECT_SOURCE_DIR})
+add_test(NAME code_comments_self_test COMMAND python3 ${PROJECT_SOURCE_DIR}/scripts/check_comments.py --self-test)
+set_tests_properties(code_comments code_comments_self_test PROPERTIES LABELS docs)
 
 # Solver parameters by name (docs/solvers.md): --param and scenes' params in both programs,
 # plan_scene --list-solvers, and a solver registered by a program of one's own
