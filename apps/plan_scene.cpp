@@ -43,11 +43,6 @@ constexpr int kExitNoSolution = 3;
 // --runs above this is refused: every run's result (~0.5 KB) is held for the summary.
 constexpr int kMaxRuns = 1000000;
 
-std::string lower(std::string s) {
-  std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return std::tolower(c); });
-  return s;
-}
-
 using arcik::app::BadInput;
 
 // Planner names are case-insensitive (as solver names).
