@@ -175,7 +175,7 @@ int run(int argc, char** argv) {
       }
     if (!used)
       throw BadInput("--param " + key.substr(0, 64) + ": no listed solver has this parameter" +
-                     arcik::detail::paramDidYouMean(key, all_names) + " (plan_scene --list-solvers names them)");
+                     arcik::didYouMeanHint(key, all_names) + " (plan_scene --list-solvers names them)");
   }
   for (const auto& [s, params] : solver_params) {
     try {

@@ -3,13 +3,16 @@
 
 Layers, lowest first: model -> kinematics -> collision -> cost -> ik -> planning -> io.
 A file of lib/ in layer L may include "arcik/<M>/..." only for M at or below L (the top-level
-headers arcik/errors.hpp and arcik/limits.hpp are below every layer). Besides:
+headers arcik/errors.hpp, arcik/limits.hpp and arcik/seed.hpp are below every layer). Besides:
   - the IK core (model, kinematics, cost, ik) needs only Eigen: no file of cost/ or ik/
     includes collision/, except the two files of arcik's collision component
     (cost/collision_penalty.*, ik/collision_aware.*);
   - no installed header (lib/include) includes <ompl/...> outside planning/, nor <fcl/...>
     or yaml-cpp (<yaml-cpp/...>) anywhere: FCL and yaml-cpp are private to the library.
   - lib/include holds no analysis/ folder (the experiment loops belong to the programs).
+  - no installed header exposes internals: no `detail::` or `namespace detail`, no ARCIK_INLINE,
+    no GCC vector type (`__attribute__((vector_size`), and no include of an internal header
+    (a quoted include not under "arcik/", such as "ik/kernels/...", or any header of lib/src).
 Prints every violation as "file:line: message" and exits 1 when there is one.
 
 Usage: check_layers.py [SOURCE_DIR]   (default: the repository containing this script)
@@ -22,11 +25,17 @@ import sys
 LAYERS = ["model", "kinematics", "collision", "cost", "ik", "planning", "io"]
 RANK = {name: i for i, name in enumerate(LAYERS)}
 # Headers directly under arcik/: below every layer.
-BASE = {"errors.hpp", "limits.hpp"}
+BASE = {"errors.hpp", "limits.hpp", "seed.hpp"}
 # The files of cost/ and ik/ that belong to the collision component (they need FCL's layer).
 COLLISION_COMPONENT = {("cost", "collision_penalty"), ("ik", "collision_aware")}
 
 INCLUDE = re.compile(r'^\s*#\s*include\s*([<"])([^>"]+)[>"]')
+# What only the library's own files may say (internals of lib/src), with the reason.
+INTERNAL_WORDS = [
+    (re.compile(r"\bdetail\s*::|\bnamespace\s+(\w+\s*::\s*)*detail\b"), "detail:: internals"),
+    (re.compile(r"\bARCIK_INLINE\b"), "ARCIK_INLINE"),
+    (re.compile(r"__attribute__\s*\(\s*\(\s*vector_size"), "a GCC vector type"),
+]
 
 
 def layer_of(rel):
@@ -36,6 +45,24 @@ def layer_of(rel):
         return None, None
     stem = os.path.splitext(parts[-1])[0]
     return parts[0], stem
+
+
+def check_internals(path, src_root, errors):
+    """Violations of the installed-header rule: no internal names, no internal includes."""
+    with open(path, encoding="utf-8") as f:
+        for number, line in enumerate(f, 1):
+            where = f"{path}:{number}"
+            for pattern, what in INTERNAL_WORDS:
+                if pattern.search(line):
+                    errors.append(f"{where}: installed header exposes {what} (internals live under lib/src)")
+            m = INCLUDE.match(line)
+            if not m:
+                continue
+            target = m.group(2)
+            if m.group(1) == '"' and not target.startswith("arcik/"):
+                errors.append(f"{where}: installed header includes the internal header \"{target}\" (only \"arcik/...\")")
+            elif m.group(1) == "<" and os.path.isfile(os.path.join(src_root, target)):
+                errors.append(f"{where}: installed header includes the internal header <{target}> of lib/src")
 
 
 def check_file(path, rel, installed, errors):
@@ -90,6 +117,8 @@ def collect(root):
                 if installed and rel.startswith("analysis/"):
                     errors.append(f"{path}:1: analysis/ belongs to the programs (apps/analysis), not the installed library")
                     continue
+                if installed:
+                    check_internals(path, src_root, errors)
                 check_file(path, rel, installed, errors)
                 count += 1
     return errors, count
@@ -106,6 +135,12 @@ def self_test():
         "include/arcik/model/f.hpp": ("#include <yaml-cpp/yaml.h>\n", "yaml-cpp"),
         "include/arcik/analysis/g.hpp": ("\n", "programs"),
         "src/model/h.cpp": ('#include "arcik/apps/x.hpp"\n', "no layer"),
+        "include/arcik/ik/i.hpp": ("namespace arcik {\nvoid f(detail::Search& s);\n}\n", "detail::"),
+        "include/arcik/ik/j.hpp": ("namespace arcik::detail { struct X; }\n", "detail::"),
+        "include/arcik/kinematics/k.hpp": ("ARCIK_INLINE double f(double x) { return x; }\n", "ARCIK_INLINE"),
+        "include/arcik/ik/l.hpp": ("typedef double V4 __attribute__ ((vector_size(32)));\n", "vector type"),
+        "include/arcik/ik/m.hpp": ('#include "ik/kernels/fast_math.hpp"\n', "internal header"),
+        "include/arcik/io/n.hpp": ("#include <io/scene_internal.hpp>\n", "internal header"),
     }
     allowed = {
         "include/arcik/cost/collision_penalty.hpp": '#include "arcik/collision/collision_world.hpp"\n',
@@ -113,6 +148,9 @@ def self_test():
         "include/arcik/planning/p.hpp": '#include <ompl/base/State.h>\n#include "arcik/ik/solver.hpp"\n',
         "src/io/scene.cpp": '#include <yaml-cpp/yaml.h>\n#include "arcik/planning/plan_result.hpp"\n',
         "src/collision/w.cpp": "#include <fcl/fcl.h>\n",
+        "src/io/scene_internal.hpp": "namespace arcik::detail { struct X; }\n",
+        "src/ik/kernels/k.hpp": "#define ARCIK_INLINE inline\ntypedef double V4 __attribute__((vector_size(32)));\n",
+        "src/ik/solvers/s.cpp": '#include "ik/kernels/k.hpp"\nvoid g() { arcik::detail::f(); }\n',
     }
     failures = 0
     for rel, (text, word) in cases.items():

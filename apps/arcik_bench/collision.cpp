@@ -39,7 +39,7 @@ Outcome solveMany(const Solver& solver, const IkProblem& problem, const std::sha
 // n random spheres (radius 2..6 mm) in a 600 x 600 x 420 mm box, none within 8 mm (beyond both
 // radii) of the backbone of the reference configuration, so its tip stays reachable.
 std::vector<Obstacle> randomSpheres(const Robot& robot, const Eigen::VectorXd& q_ref, int n, std::uint64_t seed) {
-  detail::Rng rng(seed);
+  Rng rng(seed);
   const Matrix3X backbone = backbonePoints(robot, q_ref, 50);
   std::vector<Obstacle> obs;
   while (static_cast<int>(obs.size()) < n) {

@@ -58,7 +58,7 @@ Eigen::Vector3d tunedChainTip(const Robot& robot, const double* q) {
 void runForwardKinematics(Context& ctx) {
   const Robot robot = dcmSCdcr();
   const int n = 1000;
-  detail::Rng rng(ctx.seed);
+  Rng rng(ctx.seed);
   Eigen::MatrixXd q(robot.numVariables(), n);
   for (int i = 0; i < n; ++i)
     for (int j = 0; j < q.rows(); ++j) q(j, i) = rng.uniform(robot.lowerBounds()[j], robot.upperBounds()[j]);

@@ -68,7 +68,7 @@ std::string conditions(bool smoke) {
     << "- compiler: " << ARCIK_BENCH_COMPILER << "\n"
     << "- build: " << ARCIK_BENCH_BUILD_TYPE << ", flags `" << ARCIK_BENCH_FLAGS << "`, ARCIK_NATIVE "
     << ARCIK_BENCH_NATIVE << "\n"
-    << "- batched FK: " << arcik::detail::fkWidestLanes() << " SIMD lanes on this CPU\n"
+    << "- batched FK: " << arcik::batchedFkLanes() << " SIMD lanes on this CPU\n"
     << "- pagmo2: "
 #ifdef ARCIK_BENCH_HAVE_PAGMO
     << "yes\n"

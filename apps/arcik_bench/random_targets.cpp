@@ -12,7 +12,7 @@
 namespace arcik::bench {
 
 std::vector<Eigen::Vector3d> randomReachableTargets(const Robot& robot, int n, std::uint64_t seed) {
-  detail::Rng rng(seed);
+  Rng rng(seed);
   std::vector<Eigen::Vector3d> targets;
   targets.reserve(static_cast<std::size_t>(n));
   Eigen::VectorXd q(robot.numVariables());

@@ -21,7 +21,7 @@ void runSolvers(Context& ctx) {
   // 81 batches of 20 configurations), so that the machine's drift between sections (10-30 %
   // here) does not enter the ratio.
   const Robot& robot = problem.robot();
-  detail::Rng rng(ctx.seed);
+  Rng rng(ctx.seed);
   Eigen::MatrixXd population(robot.numVariables(), 20);
   for (Eigen::Index i = 0; i < population.size(); ++i) {
     const Eigen::Index j = i % population.rows();

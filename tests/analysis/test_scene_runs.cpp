@@ -11,6 +11,7 @@
 
 #include "analysis/scene_runs.hpp"
 #include "arcik/io/scene.hpp"
+#include "io/scene_internal.hpp"
 #include "arcik/kinematics/forward_kinematics.hpp"
 
 using namespace arcik;

@@ -101,7 +101,7 @@ TEST_CASE("percentile interpolates between and clamps outside the data", "[stats
 
 TEST_CASE("percentile returns each sorted value at its own percent", "[stats]") {
   // The defining property: x_i is the 100 (i - 0.5) / n percentile, for any data.
-  detail::Rng rng(42);
+  Rng rng(42);
   for (int n : {2, 3, 7, 50}) {
     std::vector<double> x(static_cast<std::size_t>(n));
     for (auto& v : x) v = rng.uniform(-10.0, 10.0);

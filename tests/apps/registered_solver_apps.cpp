@@ -1,13 +1,13 @@
 // A program of one's own that registers a solver and runs plan_scene or paper_experiments with
 // it by name (apps/program_mains.hpp): `registered_solver_apps plan_scene ARGS...` or
 // `registered_solver_apps paper_experiments ARGS...`. The solver, uniform random search, is
-// written against the public solver interface only (arcik/ik/solver.hpp, arcik/ik/search.hpp),
+// written against the public solver interface only (arcik/ik/solver.hpp, arcik/ik/search_context.hpp),
 // with one described parameter. tests/apps/check_params.sh runs it.
 
 #include <cstring>
 #include <memory>
 
-#include "arcik/ik/search.hpp"
+#include "arcik/ik/search_context.hpp"
 #include "arcik/ik/solver.hpp"
 #include "arcik/ik/solver_registry.hpp"
 #include "program_mains.hpp"
@@ -32,7 +32,7 @@ class RandomSearch final : public arcik::Solver {
   std::string name() const override { return "random_search"; }
 
  protected:
-  void search(arcik::detail::Search& s) const override {
+  void search(arcik::SearchContext& s) const override {
     const int n = p_.samples > 0 ? p_.samples : s.populationSize();
     Eigen::VectorXd q(s.dim());
     s.randomPoint(q);

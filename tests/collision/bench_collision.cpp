@@ -30,7 +30,7 @@ double nsPerCall(const std::vector<Eigen::VectorXd>& qs, F&& f) {
 
 TEST_CASE("collision query times", "[.bench][collision_bench]") {
   const Robot robot = dcmSCdcr(5.0);
-  detail::Rng rng(2024);
+  Rng rng(2024);
   std::vector<Eigen::VectorXd> qs;
   for (int i = 0; i < 2000; ++i) qs.push_back(randomConfig(robot, rng));
   std::printf("world                 inCollision_us  clearance_us  capsuleClearances(2mm)_us  penalty_objective_us  colliding\n");

@@ -46,7 +46,7 @@ double usPerCall(const std::vector<Eigen::VectorXd>& qs, F&& f) {
 
 TEST_CASE("mesh query times", "[.bench][mesh_bench]") {
   const Robot robot = dcmSCdcr(5.0);
-  detail::Rng rng(2025);
+  Rng rng(2025);
   std::vector<Eigen::VectorXd> qs;
   for (int i = 0; i < 1000; ++i) qs.push_back(randomConfig(robot, rng));
   struct World {
@@ -91,7 +91,7 @@ TEST_CASE("long robot query times", "[.bench][self_bench]") {
   const double build_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   auto s = checker.makeScratch();
   std::vector<double> d;
-  detail::Rng rng(9);
+  Rng rng(9);
   std::vector<Eigen::VectorXd> qs{robot.straightConfiguration()};
   for (int i = 0; i < 9; ++i) qs.push_back(randomConfig(robot, rng, 0.3));
   const double in = usPerCall(qs, [&](const Eigen::VectorXd& q) { return checker.inCollision(q, s) ? 1.0 : 0.0; });

@@ -23,7 +23,7 @@ inline std::shared_ptr<TriangleMesh> cubeMesh(const Eigen::Vector3d& size) {
   return m;
 }
 
-inline Eigen::VectorXd randomConfig(const Robot& robot, detail::Rng& rng, double scale = 1.0) {
+inline Eigen::VectorXd randomConfig(const Robot& robot, Rng& rng, double scale = 1.0) {
   Eigen::VectorXd q(robot.numVariables());
   for (int i = 0; i < q.size(); ++i) q[i] = scale * rng.uniform(robot.lowerBounds()[i], robot.upperBounds()[i]);
   return q;
@@ -44,12 +44,12 @@ inline Eigen::Isometry3d at(const Eigen::Vector3d& p, const Eigen::Vector3d& rpy
   return x;
 }
 
-inline Eigen::Vector3d randomPoint(detail::Rng& rng, double lo, double hi) {
+inline Eigen::Vector3d randomPoint(Rng& rng, double lo, double hi) {
   return Eigen::Vector3d(rng.uniform(lo, hi), rng.uniform(lo, hi), rng.uniform(lo, hi));
 }
 
 // A random world of spheres, boxes, cylinders and capsules around the robot's workspace.
-inline std::vector<Obstacle> randomObstacles(int n, detail::Rng& rng, double lo = -250, double hi = 350) {
+inline std::vector<Obstacle> randomObstacles(int n, Rng& rng, double lo = -250, double hi = 350) {
   std::vector<Obstacle> obs;
   for (int i = 0; i < n; ++i) {
     const Eigen::Vector3d p = randomPoint(rng, lo, hi);

@@ -77,7 +77,7 @@ TEST_CASE("arc sagitta is exact, finite and continuous at theta = 0", "[collisio
 
 TEST_CASE("capsule chain follows the backbone and reuses its buffer", "[collision]") {
   const Robot robot = dcmSCdcr(5.0);
-  detail::Rng rng(3);
+  Rng rng(3);
   std::vector<Capsule> caps;
   caps.reserve(64);
   const Capsule* data = caps.data();
@@ -106,7 +106,7 @@ TEST_CASE("capsule chain follows the backbone and reuses its buffer", "[collisio
 }
 
 TEST_CASE("capsule chain contains the true tube (conservative)", "[collision]") {
-  detail::Rng rng(5);
+  Rng rng(5);
   for (double radius : {0.0, 2.0, 8.0}) {
     for (const Robot& robot : {dcmSCdcr(radius), wideRobot(radius)}) {
       std::vector<Eigen::VectorXd> qs;
@@ -133,7 +133,7 @@ TEST_CASE("capsule chain contains the true tube (conservative)", "[collision]") 
 // ./build/tests/arcik_tests "[.bench][capsules]" -s
 TEST_CASE("capsule count trade-off", "[.bench][capsules]") {
   const Robot robot = dcmSCdcr(5.0);
-  detail::Rng rng(1);
+  Rng rng(1);
   std::vector<Eigen::VectorXd> qs;
   for (int i = 0; i < 2000; ++i) qs.push_back(randomConfig(robot, rng));
   std::printf("n  max_inflation_mm  volume_over_approx_at_bounds  chain_ns\n");

@@ -38,7 +38,7 @@ void addSelfPairs(const CollisionChecker& checker, const std::vector<Capsule>& c
 TEST_CASE("checker clearance matches brute force from dense backbone points to spheres", "[collision]") {
   const double r = 4.0;
   const Robot robot = dcmSCdcr(r);
-  detail::Rng rng(21);
+  Rng rng(21);
   std::vector<Eigen::VectorXd> configs;
   for (int t = 0; t < 60; ++t) configs.push_back(randomConfig(robot, rng));
   // Random spheres clear of the base (one there would touch every configuration), and a small
@@ -104,7 +104,7 @@ TEST_CASE("self-collision: folded robots collide, straight and gentle bends do n
       // Gentle bends of both robots: no self-collision.
       const Robot dcm = dcmSCdcr(radius);
       const CollisionChecker dcm_checker(dcm, emptyWorld(), opt);
-      detail::Rng rng(4);
+      Rng rng(4);
       for (int t = 0; t < 100; ++t) {
         const Eigen::VectorXd q = randomConfig(dcm, rng, 0.5);  // |theta| <= pi / 3
         CHECK(!dcm_checker.inCollision(q, s));
@@ -139,7 +139,7 @@ TEST_CASE("self-collision: folded robots collide, straight and gentle bends do n
 
 TEST_CASE("per-capsule clearances match brute force and the minimum", "[collision]") {
   const Robot robot = coplanarRobot(4.0);
-  detail::Rng rng(8);
+  Rng rng(8);
   auto world = std::make_shared<CollisionWorld>(randomObstacles(60, rng, -200, 300));
   const CollisionChecker checker(robot, world);
   auto s = checker.makeScratch();
@@ -170,7 +170,7 @@ TEST_CASE("per-section broad phase of the clearances equals brute force", "[coll
   // per capsule; against every obstacle of a dense world, several cutoffs (negative and 0
   // included) and capsule counts, with and without self pairs.
   const Robot robot = dcmSCdcr(5.0);
-  detail::Rng rng(31);
+  Rng rng(31);
   std::vector<Obstacle> obs = randomObstacles(300, rng, -150, 250);
   for (int i = 0; i < 300; ++i) obs.push_back(Obstacle::sphere(randomPoint(rng, -200, 400), rng.uniform(1, 8)));
   auto world = std::make_shared<CollisionWorld>(obs);
@@ -208,7 +208,7 @@ TEST_CASE("per-section broad phase of the clearances equals brute force", "[coll
 
 TEST_CASE("concurrent queries from two threads give identical results", "[collision]") {
   const Robot robot = dcmSCdcr(5.0);
-  detail::Rng rng(99);
+  Rng rng(99);
   auto obstacles = randomObstacles(150, rng);
   obstacles.push_back(Obstacle::fromMesh(at(Eigen::Vector3d(20, 0, 200)), cubeMesh(Eigen::Vector3d(30, 30, 30))));
   const auto checker = std::make_shared<const CollisionChecker>(robot, std::make_shared<CollisionWorld>(obstacles));

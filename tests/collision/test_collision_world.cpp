@@ -159,7 +159,7 @@ TEST_CASE("box, cylinder and mesh distances are sane", "[collision]") {
   const Eigen::Isometry3d pose = at(Eigen::Vector3d(5, -3, 7), rpy);
   const CollisionWorld w({Obstacle::box(pose, size), Obstacle::cylinder(pose, 8.0, 30.0),
                           Obstacle::fromMesh(pose, cubeMesh(size))});
-  detail::Rng rng(7);
+  Rng rng(7);
   int penetrating = 0;
   for (int k = 0; k < 200; ++k) {
     // Every 5th sample lies just outside a face (half its radius away, its stick parallel to the
@@ -225,7 +225,7 @@ TEST_CASE("box, cylinder and mesh distances are sane", "[collision]") {
 }
 
 TEST_CASE("broad phase gives the brute-force results on a 200-obstacle world", "[collision]") {
-  detail::Rng rng(11);
+  Rng rng(11);
   auto obstacles = randomObstacles(200, rng);
   obstacles.push_back(Obstacle::fromMesh(at(Eigen::Vector3d(30, 40, 150), Eigen::Vector3d(0.2, 0.1, 0.4)),
                                          cubeMesh(Eigen::Vector3d(30, 20, 10))));

@@ -59,7 +59,7 @@ std::shared_ptr<TriangleMesh> plate(const V& corner, double side) {
 
 // A soup of random triangles around the origin, with exact duplicates, degenerate triangles
 // (repeated and collinear vertices) and slivers.
-std::shared_ptr<TriangleMesh> soup(detail::Rng& rng, int n, double extent) {
+std::shared_ptr<TriangleMesh> soup(Rng& rng, int n, double extent) {
   auto m = std::make_shared<TriangleMesh>();
   for (int k = 0; k < n; ++k) {
     const V a = randomPoint(rng, -extent, extent);
@@ -82,7 +82,7 @@ std::shared_ptr<TriangleMesh> soup(detail::Rng& rng, int n, double extent) {
 }  // namespace
 
 TEST_CASE("segment-triangle distance equals a brute-force reference", "[collision][mesh]") {
-  detail::Rng rng(77);
+  Rng rng(77);
   for (int k = 0; k < 3000; ++k) {
     const double s = k % 3 == 0 ? 1.0 : k % 3 == 1 ? 30.0 : 500.0;
     const V a = randomPoint(rng, -s, s), b = randomPoint(rng, -s, s), c = randomPoint(rng, -s, s);
@@ -131,7 +131,7 @@ TEST_CASE("segment-triangle distance equals a brute-force reference", "[collisio
 }
 
 TEST_CASE("capsule-mesh distance equals brute force over every triangle", "[collision][mesh]") {
-  detail::Rng rng(5);
+  Rng rng(5);
   std::vector<Obstacle> meshes = {
       Obstacle::fromMesh(at(V(5, -3, 7), V(0.3, -0.5, 1.2)), cubeMesh(V(20, 30, 40))),
       Obstacle::fromMesh(Eigen::Isometry3d::Identity(), plate(V(0, 0, 0), 100)),
@@ -190,7 +190,7 @@ TEST_CASE("the paper robot over floor plates: no abort, brute-force values", "[c
                               Obstacle::fromMesh(Eigen::Isometry3d::Identity(), plate(V(0, 0, 90), 150)),
                               Obstacle::sphere(V(60, 0, 250), 20)}},
   };
-  detail::Rng rng(13);
+  Rng rng(13);
   for (const Case& cs : cases)
     for (const double tube : {0.0, 5.0}) {
     const Robot robot = dcmSCdcr(tube);

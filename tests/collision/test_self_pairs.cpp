@@ -18,7 +18,7 @@ namespace {
 
 // Sections of varied lengths and radii (the rule's window then differs per pair of sections
 // and is not monotone along the chain).
-Robot mixedRobot(int sections, detail::Rng& rng) {
+Robot mixedRobot(int sections, Rng& rng) {
   std::vector<Section> s(static_cast<std::size_t>(sections));
   for (auto& x : s) {
     x.length = rng.uniform(20, 120);
@@ -47,7 +47,7 @@ bool ruleChecks(const Robot& robot, int per, int i, int j) {
 }  // namespace
 
 TEST_CASE("the self broad phase equals brute force over every checked pair", "[collision][self]") {
-  detail::Rng rng(404);
+  Rng rng(404);
   int colliding = 0, free = 0;
   for (int trial = 0; trial < 6; ++trial) {
     const Robot robot = mixedRobot(3 + 3 * trial, rng);
@@ -127,7 +127,7 @@ TEST_CASE("50 sections x 1000 capsules: no pair list and queries in milliseconds
   CHECK(checker.numSelfPairs() == count);
   auto s = checker.makeScratch();
   std::vector<double> d;
-  detail::Rng rng(3);
+  Rng rng(3);
   for (int t = 0; t < 3; ++t) {
     const Eigen::VectorXd q = t == 0 ? robot.straightConfiguration() : Eigen::VectorXd(randomConfig(robot, rng, 0.3));
     const auto t0 = std::chrono::steady_clock::now();

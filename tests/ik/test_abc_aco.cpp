@@ -10,7 +10,7 @@
 #include "arcik/errors.hpp"
 #include "arcik/cost/closeness_term.hpp"
 #include "arcik/ik/problem.hpp"
-#include "arcik/ik/search.hpp"
+#include "arcik/ik/search_context.hpp"
 #include "arcik/ik/solvers/abc.hpp"
 #include "arcik/ik/solvers/aco.hpp"
 #include "arcik/kinematics/forward_kinematics.hpp"
@@ -43,7 +43,7 @@ class RecordingTerm final : public ResidualTerm {
 // Karaboga's ABC as AbcSolver documents it (with either update), one visit and one evaluate() at
 // a time: the oracle of the solver, which computes the FK of a phase's visits ahead in one batch.
 SolveResult sequentialAbc(const IkProblem& problem, const SolveOptions& o, const AbcParams& p) {
-  detail::Search s(problem, o);
+  SearchContext s(problem, o);
   const int d = s.dim(), sn = std::max(2, s.populationSize() / 2);
   const long long limit = p.limit > 0 ? p.limit : static_cast<long long>(sn) * d;
   auto& rng = s.rng();

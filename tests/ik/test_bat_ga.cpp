@@ -13,7 +13,7 @@
 #include <vector>
 
 #include "arcik/errors.hpp"
-#include "arcik/ik/closeness_term.hpp"
+#include "arcik/cost/closeness_term.hpp"
 #include "arcik/ik/search_context.hpp"
 #include "arcik/ik/solvers/bat.hpp"
 #include "arcik/ik/solvers/ga.hpp"

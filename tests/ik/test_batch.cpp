@@ -9,7 +9,7 @@
 #include "arcik/errors.hpp"
 #include "arcik/ik/batch.hpp"
 #include "arcik/ik/rng.hpp"
-#include "arcik/ik/search.hpp"
+#include "arcik/ik/search_context.hpp"
 #include "arcik/ik/solver_factory.hpp"
 #include "arcik/ik/solvers/pso_lm.hpp"
 #include "arcik/kinematics/forward_kinematics.hpp"
@@ -41,7 +41,7 @@ class Thrower final : public ResidualTerm {
 };
 
 std::vector<Eigen::Vector3d> randomTargets(const Robot& robot, int n, std::uint64_t seed) {
-  detail::Rng rng(seed);
+  Rng rng(seed);
   std::vector<Eigen::Vector3d> targets;
   Eigen::VectorXd q(robot.numVariables());
   for (int i = 0; i < n; ++i) {
@@ -62,7 +62,7 @@ void checkIdentical(const SolveResult& a, const SolveResult& b) {
 }  // namespace
 
 TEST_CASE("batch objectives equal the single objective, with and without terms", "[solver][batch]") {
-  detail::Rng rng(3);
+  Rng rng(3);
   IkProblem problem(dcmSCdcr(), Eigen::Vector3d(60, 60, 270));
   for (int with_term = 0; with_term < 2; ++with_term) {
     if (with_term) problem.addTerm(std::make_shared<Pull>());
@@ -86,7 +86,7 @@ TEST_CASE("evaluateBatch keeps evaluate's budget accounting", "[solver][batch]")
   const IkProblem problem(dcmSCdcr(), Eigen::Vector3d(60, 60, 270));
   SolveOptions o;
   o.max_evaluations = 7;
-  detail::Search s(problem, o);
+  SearchContext s(problem, o);
   Eigen::MatrixXd x = Eigen::MatrixXd::Zero(4, 10);
   x(0, 4) = 0.3;  // the best of the evaluated columns
   x(1, 9) = 0.9;  // better still, but past the cap
@@ -125,7 +125,7 @@ TEST_CASE("evaluateAhead and accept keep evaluate's accounting; unaccepted colum
   auto term = std::make_shared<CountingPull>();
   problem.addTerm(term);
   auto ws = problem.makeWorkspace();
-  detail::Rng rng(8);
+  Rng rng(8);
   Eigen::MatrixXd x(4, 8);
   for (int i = 0; i < x.size(); ++i) x.data()[i] = rng.uniform(-1.0, 1.0);
   Eigen::VectorXd f_single(8);
@@ -134,13 +134,13 @@ TEST_CASE("evaluateAhead and accept keep evaluate's accounting; unaccepted colum
   f_single.minCoeff(&overall);
   SolveOptions o;
   o.max_evaluations = 4;
-  detail::Search s(problem, o);
+  SearchContext s(problem, o);
   term->calls = 0;
   kernels::EvaluationWindow ws_ahead(s, 8, kernels::EvaluationWindow::Rebuild::rest);
   ws_ahead.evaluateAhead(x);
   CHECK(term->calls == 0);  // the terms wait for accept()
   CHECK(s.finish("probe").evaluations == 0);
-  detail::Search t(problem, o);
+  SearchContext t(problem, o);
   term->calls = 0;  // s.finish() evaluated its (default) best
   kernels::EvaluationWindow t_ahead(t, 8, kernels::EvaluationWindow::Rebuild::rest);
   t_ahead.evaluateAhead(x);

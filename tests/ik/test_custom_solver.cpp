@@ -25,7 +25,7 @@ class RecordingTerm final : public ResidualTerm {
  public:
   std::string name() const override { return "recording"; }
   int size() const override { return 1; }
-  void residuals(const Eigen::VectorXd& q, const Eigen::Vector3d&, TermScratch*, Eigen::Ref<Eigen::VectorXd> out) const override {
+  void residuals(const Eigen::VectorXd& q, const Eigen::Vector3d&, Eigen::Ref<Eigen::VectorXd> out) const override {
     seen.push_back(q);
     out.setZero();
   }

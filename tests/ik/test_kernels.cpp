@@ -11,7 +11,7 @@
 #include <memory>
 #include <vector>
 
-#include "arcik/ik/closeness_term.hpp"
+#include "arcik/cost/closeness_term.hpp"
 #include "arcik/ik/problem.hpp"
 #include "arcik/ik/rng.hpp"
 #include "arcik/ik/search_context.hpp"

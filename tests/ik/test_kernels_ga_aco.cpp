@@ -13,8 +13,8 @@
 #include <vector>
 
 #include "arcik/errors.hpp"
-#include "arcik/ik/closeness_term.hpp"
-#include "arcik/ik/search.hpp"
+#include "arcik/cost/closeness_term.hpp"
+#include "arcik/ik/search_context.hpp"
 #include "arcik/ik/solvers/aco.hpp"
 #include "arcik/ik/solvers/ga.hpp"
 #include "arcik/model/presets.hpp"
@@ -54,7 +54,7 @@ std::vector<IkProblem> problems() {
 // GaSolver's generation as a sequential loop: the same draws in the same order, the plain
 // breeding loop, and one evaluate() per child.
 SolveResult sequentialGa(const IkProblem& problem, const SolveOptions& o, const GaParams& p) {
-  detail::Search s(problem, o);
+  SearchContext s(problem, o);
   const int n = s.populationSize(), d = s.dim(), k = p.tournament_size, elites = p.elite_count;
   auto& rng = s.rng();
   Eigen::MatrixXd pop, next(d, n);
@@ -109,7 +109,7 @@ SolveResult sequentialGa(const IkProblem& problem, const SolveOptions& o, const 
 struct BreedingInputs {
   Eigen::VectorXd lb, ub;
   Eigen::MatrixXd p1, p2, u, crossed, coin, v1, v2;
-  BreedingInputs(int d, int pairs, detail::Rng& rng) : lb(d), ub(d) {
+  BreedingInputs(int d, int pairs, Rng& rng) : lb(d), ub(d) {
     for (int j = 0; j < d; ++j) {
       lb[j] = -3.0 * rng.uniform();
       ub[j] = j == 4 ? lb[j] : lb[j] + 0.1 + 5.0 * rng.uniform();
@@ -133,7 +133,7 @@ struct BreedingInputs {
 }  // namespace
 
 TEST_CASE("GA breeding kernel equals its scalar loop bit for bit", "[solver][ga][kernel]") {
-  detail::Rng rng(4242);
+  Rng rng(4242);
   std::vector<int> widths = {1, 2};
   if (detail::gaWidestLanes() == 4) widths.push_back(4);
   int compared = 0;
@@ -204,7 +204,7 @@ TEST_CASE("GA equals its sequential loop bit for bit", "[solver][ga]") {
 
 namespace {
 
-double truncatedNormal(detail::Rng& rng, double mu, double sd, double lo, double hi) {
+double truncatedNormal(Rng& rng, double mu, double sd, double lo, double hi) {
   double y = mu;
   if (sd > 0.0) {
     for (int attempt = 0; attempt < 64; ++attempt) {
@@ -219,7 +219,7 @@ double truncatedNormal(detail::Rng& rng, double mu, double sd, double lo, double
 // ACO_R as AcoSolver documents it, ant by ant: the plain archive update (a stable sort of all
 // k + m) and the spreads summed for every ant.
 SolveResult sequentialAco(const IkProblem& problem, const SolveOptions& o, const AcoParams& p) {
-  detail::Search s(problem, o);
+  SearchContext s(problem, o);
   const int d = s.dim(), m = s.populationSize();
   const int k = p.archive_size > 0 ? p.archive_size : m;
   auto& rng = s.rng();
@@ -256,7 +256,7 @@ SolveResult sequentialAco(const IkProblem& problem, const SolveOptions& o, const
 }  // namespace
 
 TEST_CASE("ACO_R archive kernel equals its plain form bit for bit", "[solver][aco][kernel]") {
-  detail::Rng rng(77);
+  Rng rng(77);
   for (const auto& [d, k, m] : {std::tuple{4, 20, 20}, std::tuple{3, 7, 13}, std::tuple{5, 30, 2}, std::tuple{1, 2, 1}}) {
     INFO("d " << d << ", k " << k << ", m " << m);
     detail::AcoArchive fast(d, k, m), plain(d, k, m);

@@ -7,7 +7,7 @@
 #include <memory>
 
 #include "arcik/cost/closeness_term.hpp"
-#include "arcik/ik/search.hpp"
+#include "arcik/ik/search_context.hpp"
 #include "arcik/ik/solvers/pso.hpp"
 #include "arcik/model/presets.hpp"
 #include "support/solver_checks.hpp"
@@ -20,7 +20,7 @@ const Eigen::Vector3d kPaperTarget(60, 60, 270);  // Djedili et al., section 4
 
 // Kennedy & Eberhart's loop as PsoSolver documents it, particle by particle.
 SolveResult sequentialPso(const IkProblem& problem, const SolveOptions& o, const PsoParams& p) {
-  detail::Search s(problem, o);
+  SearchContext s(problem, o);
   const int n = s.populationSize(), d = s.dim();
   auto& rng = s.rng();
   Eigen::MatrixXd x;

@@ -8,6 +8,7 @@
 #include <set>
 
 #include "arcik/io/scene.hpp"
+#include "io/scene_internal.hpp"
 #include "arcik/ik/rng.hpp"
 #include "arcik/ik/solver_factory.hpp"
 #include "arcik/model/presets.hpp"
@@ -429,7 +430,7 @@ TEST_CASE("mangled scenes give SceneError and nothing else", "[scene]") {
   const std::string original((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   REQUIRE(original.size() > 100);
   const std::string alphabet = " \n\t:-[]{},#'\"&*!|>0123456789.e-+naxyz";
-  detail::Rng rng(11);
+  Rng rng(11);
   int errors = 0;
   for (int trial = 0; trial < 400; ++trial) {
     std::string text = original;

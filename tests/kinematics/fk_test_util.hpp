@@ -11,7 +11,7 @@
 namespace arcik::fktest {
 
 // A configuration uniform within the robot's bounds.
-inline Eigen::VectorXd randomConfig(const Robot& robot, detail::Rng& rng) {
+inline Eigen::VectorXd randomConfig(const Robot& robot, Rng& rng) {
   Eigen::VectorXd q(robot.numVariables());
   for (int i = 0; i < q.size(); ++i) q[i] = rng.uniform(robot.lowerBounds()[i], robot.upperBounds()[i]);
   return q;
@@ -21,13 +21,13 @@ inline Eigen::VectorXd randomConfig(const Robot& robot, detail::Rng& rng) {
 inline std::vector<int> fkWidths() {
   std::vector<int> widths;
   for (int lanes : {2, 4, 8})
-    if (lanes <= detail::fkWidestLanes()) widths.push_back(lanes);
+    if (lanes <= batchedFkLanes()) widths.push_back(lanes);
   return widths;
 }
 
 // positionJacobian against central differences of tipPosition on `trials` random
 // configurations (the first all zero, the second near the series switch), and its tip output.
-inline void checkJacobianAgainstFiniteDifferences(const Robot& r, detail::Rng& rng, int trials) {
+inline void checkJacobianAgainstFiniteDifferences(const Robot& r, Rng& rng, int trials) {
   for (int trial = 0; trial < trials; ++trial) {
     Eigen::VectorXd q = randomConfig(r, rng);
     if (trial == 0) q.setZero();

@@ -9,6 +9,7 @@
 #include "arcik/ik/rng.hpp"
 #include "ik/kernels/fast_math.hpp"
 #include "arcik/kinematics/forward_kinematics.hpp"
+#include "kinematics/fk_internal.hpp"
 #include "arcik/model/presets.hpp"
 #include "kinematics/fk_test_util.hpp"
 
@@ -66,7 +67,7 @@ Robot mixedRobot() {
 }
 
 // Random configurations within the bounds; some thetas exactly 0, some near the series switch.
-Eigen::MatrixXd sampleConfigurations(const Robot& robot, int n, detail::Rng& rng) {
+Eigen::MatrixXd sampleConfigurations(const Robot& robot, int n, Rng& rng) {
   Eigen::MatrixXd q(robot.numVariables(), n);
   const double special[] = {0.0, -0.0, 1e-300, 1e-9, 9.999999e-4, 1e-3, 1.0000001e-3, -1e-3, 0.5e-3};
   for (int i = 0; i < n; ++i) {
@@ -121,7 +122,7 @@ TEST_CASE("fast sin/cos agrees with libm to a few ulp", "[fk][math]") {
 }
 
 TEST_CASE("fast log, exp and small roots agree with libm, on scalars and lanes alike", "[fk][math]") {
-  detail::Rng rng(7);
+  Rng rng(7);
   double worst_log = 0.0, worst_exp = 0.0, worst_root = 0.0, worst_root_near_one = 0.0;
   bool lanes_equal = true;
   for (int i = 0; i < 200000; ++i) {
@@ -194,7 +195,7 @@ TEST_CASE("fast sin/cos special values", "[fk][math]") {
 }
 
 TEST_CASE("batched FK equals single FK to 1e-12", "[fk][batch]") {
-  detail::Rng rng(77);
+  Rng rng(77);
   // Every SIMD width this CPU has, then the default one.
   std::vector<int> widths = fkWidths();
   widths.push_back(0);
@@ -234,7 +235,7 @@ TEST_CASE("batched FK at a width this CPU lacks, or no width, is refused", "[fk]
   const Eigen::MatrixXd q = Eigen::MatrixXd::Zero(4, 3);
   Matrix3X tips(3, 3);
   CHECK_THROWS_AS(detail::tipPositionsLanes(robot, q, tips, 3), ParameterError);
-  if (detail::fkWidestLanes() < 8) CHECK_THROWS_AS(detail::tipPositionsLanes(robot, q, tips, 8), ParameterError);
+  if (batchedFkLanes() < 8) CHECK_THROWS_AS(detail::tipPositionsLanes(robot, q, tips, 8), ParameterError);
   CHECK_THROWS_AS(detail::tipPositionsLanes(robot, Eigen::MatrixXd::Zero(3, 3), tips, 2), ModelError);
 }
 
@@ -244,7 +245,7 @@ TEST_CASE("batched FK at theta = 0 is exact and takes any column layout", "[fk][
   const Matrix3X straight = tipPositions(robot, big);
   for (int i = 0; i < 30; ++i) CHECK(straight.col(i) == Eigen::Vector3d(0, 0, 360));
   // A block of a larger matrix (outer stride) in and out.
-  detail::Rng rng(5);
+  Rng rng(5);
   big = sampleConfigurations(robot, 30, rng);
   Matrix3X out = Matrix3X::Zero(3, 40);
   tipPositions(robot, big.middleCols(3, 11), out.middleCols(20, 11));
@@ -330,7 +331,7 @@ TEST_CASE("bending planes at quarter turns and thetas beyond pi", "[fk][batch]")
     }
   }
   CHECK(robot.cosPhi(5) == std::cos(0.4));
-  detail::Rng rng(11);
+  Rng rng(11);
   const Eigen::MatrixXd q = sampleConfigurations(robot, 101, rng);  // about half the thetas beyond pi
   for (int lanes : fkWidths()) {
     INFO(lanes << " lanes");

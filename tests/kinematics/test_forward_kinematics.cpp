@@ -3,6 +3,7 @@
 
 #include "arcik/errors.hpp"
 #include "arcik/kinematics/forward_kinematics.hpp"
+#include "kinematics/fk_internal.hpp"
 #include "arcik/model/presets.hpp"
 #include "arcik/ik/rng.hpp"
 #include "kinematics/fk_test_util.hpp"
@@ -82,7 +83,7 @@ TEST_CASE("quarter circles of the DCM-S-CDCR", "[fk]") {
 }
 
 TEST_CASE("FK agrees with an integration of the backbone ODE", "[fk]") {
-  detail::Rng rng(7);
+  Rng rng(7);
   for (const Robot& r : {dcmSCdcr(), mixedRobot()}) {
     for (int trial = 0; trial < 20; ++trial) {
       Eigen::VectorXd q = randomConfig(r, rng);
@@ -99,7 +100,7 @@ TEST_CASE("FK agrees with an integration of the backbone ODE", "[fk]") {
 }
 
 TEST_CASE("frames are rotations and the backbone is tangent-continuous", "[fk]") {
-  detail::Rng rng(11);
+  Rng rng(11);
   const Robot r = mixedRobot();
   for (int trial = 0; trial < 20; ++trial) {
     const Eigen::VectorXd q = randomConfig(r, rng);
@@ -130,7 +131,7 @@ TEST_CASE("frames are rotations and the backbone is tangent-continuous", "[fk]")
 }
 
 TEST_CASE("backbone arc length equals the robot length", "[fk]") {
-  detail::Rng rng(3);
+  Rng rng(3);
   const Robot r = dcmSCdcr();
   for (int trial = 0; trial < 10; ++trial) {
     const Eigen::VectorXd q = randomConfig(r, rng);
@@ -172,7 +173,7 @@ TEST_CASE("theta = 0 and tiny theta are exact and smooth", "[fk]") {
 }
 
 TEST_CASE("analytic Jacobian matches finite differences", "[fk]") {
-  detail::Rng rng(5);
+  Rng rng(5);
   for (const Robot& r : {dcmSCdcr(), mixedRobot()}) fktest::checkJacobianAgainstFiniteDifferences(r, rng, 30);
 }
 

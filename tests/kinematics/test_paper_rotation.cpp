@@ -9,6 +9,7 @@
 #include "arcik/ik/rng.hpp"
 #include "arcik/kinematics/capsule_chain.hpp"
 #include "arcik/kinematics/forward_kinematics.hpp"
+#include "kinematics/fk_internal.hpp"
 #include "arcik/model/presets.hpp"
 #include "kinematics/fk_test_util.hpp"
 #include "support/oracles.hpp"
@@ -103,7 +104,7 @@ TEST_CASE("paper rotation: the DCM-S-CDCR's second module turns its frame about 
 }
 
 TEST_CASE("paper rotation: every FK path agrees with the literal Eq. 12-14", "[fk][paper]") {
-  detail::Rng rng(21);
+  Rng rng(21);
   for (const Robot& r : {paperDcm(), paperMixed()}) {
     for (int trial = 0; trial < 40; ++trial) {
       Eigen::VectorXd q = randomConfig(r, rng);
@@ -136,12 +137,12 @@ TEST_CASE("paper rotation: every FK path agrees with the literal Eq. 12-14", "[f
 }
 
 TEST_CASE("paper rotation: analytic Jacobian matches finite differences", "[fk][paper]") {
-  detail::Rng rng(23);
+  Rng rng(23);
   for (const Robot& r : {paperDcm(), paperMixed()}) fktest::checkJacobianAgainstFiniteDifferences(r, rng, 30);
 }
 
 TEST_CASE("paper rotation: batched FK equals the scalar FK bit for bit at every width", "[fk][paper][batch]") {
-  detail::Rng rng(25);
+  Rng rng(25);
   for (const Robot& r : {paperDcm(), paperMixed()}) {
     Eigen::MatrixXd q(r.numVariables(), 77);
     for (int i = 0; i < q.cols(); ++i) q.col(i) = randomConfig(r, rng);

@@ -46,6 +46,6 @@ TEST_CASE("the solvers' generator is seeded by splitmix64 steps", "[seed][rng]")
   std::uint64_t s[4];
   for (auto& w : s) w = splitmix64Next(state);
   const auto rotl = [](std::uint64_t x, int k) { return (x << k) | (x >> (64 - k)); };
-  detail::Rng rng(9);
+  Rng rng(9);
   CHECK(rng.next() == rotl(s[0] + s[3], 23) + s[0]);
 }

@@ -10,6 +10,7 @@
 #include "arcik/ik/solvers/ga.hpp"
 #include "ik/kernels/ga_breed.hpp"
 #include "arcik/kinematics/forward_kinematics.hpp"
+#include "kinematics/fk_internal.hpp"
 #include "arcik/model/presets.hpp"
 
 using namespace arcik;
@@ -39,13 +40,13 @@ Robot variedRobot() {
   return Robot(s, "varied");
 }
 
-void checkFk(const Robot& robot, detail::Rng& rng) {
+void checkFk(const Robot& robot, Rng& rng) {
   const int n = 45;
   Eigen::MatrixXd q(robot.numVariables(), n);
   for (int i = 0; i < q.size(); ++i) q.data()[i] = rng.uniform(-6.0, 6.0);
   if (robot.phiIndex(2) >= 0) q(robot.phiIndex(2), 7) = 3.3e7;  // beyond the reduced sin/cos
   for (int lanes : {2, 4, 8}) {
-    if (lanes > detail::fkWidestLanes()) continue;
+    if (lanes > batchedFkLanes()) continue;
     Matrix3X tips(3, n);
     detail::tipPositionsLanes(robot, q, tips, lanes);
     int same = 0;
@@ -59,7 +60,7 @@ void checkFk(const Robot& robot, detail::Rng& rng) {
   }
 }
 
-void checkGa(detail::Rng& rng) {
+void checkGa(Rng& rng) {
   const int d = 4, pairs = 9;
   const Eigen::VectorXd lb = Eigen::VectorXd::Constant(d, -1.5), ub = Eigen::VectorXd::Constant(d, 1.5);
   auto draws = [&](double lo, double hi) {
@@ -93,7 +94,7 @@ void checkGa(detail::Rng& rng) {
 }  // namespace
 
 int main() {
-  detail::Rng rng(2024);
+  Rng rng(2024);
   checkFk(dcmSCdcr(), rng);
   checkFk(variedRobot(), rng);
   checkGa(rng);

@@ -86,7 +86,7 @@ TEST_CASE("validity checker agrees with the collision world", "[planning][collis
   const auto checker = confinedChecker();
   MotionPlanner mp(checker);
   const auto& vc = static_cast<const CollisionValidityChecker&>(*mp.spaceInformation()->getStateValidityChecker());
-  detail::Rng rng(3);
+  Rng rng(3);
   auto scratch = checker->makeScratch();
   int valid = 0, n = 301;
   for (int i = 0; i < n; ++i) {
@@ -112,7 +112,7 @@ TEST_CASE("the motion step bounds how far the tube moves", "[planning]") {
   const Robot robot = dcmSCdcr(kRobotRadius);
   const double lip = tubeLipschitz(robot);
   CHECK(lip == Approx(std::sqrt(365.0 * 365 + 275.0 * 275 + 185.0 * 185 + 95.0 * 95)));
-  detail::Rng rng(9);
+  Rng rng(9);
   for (int trial = 0; trial < 200; ++trial) {
     Eigen::VectorXd q(4), dq(4);
     for (int j = 0; j < 4; ++j) {

@@ -86,7 +86,7 @@ TEST_CASE("CollisionChecker queries from several threads match sequential ones",
   CollisionOptions options;
   options.self_collision = true;
   const CollisionChecker checker(robot, mixedWorld(), options);
-  detail::Rng rng(99);
+  Rng rng(99);
   std::vector<Eigen::VectorXd> qs;
   for (int i = 0; i < 64; ++i) qs.push_back(arcik::testing::randomConfig(robot, rng));
   {
@@ -142,7 +142,7 @@ TEST_CASE("CollisionChecker queries from several threads match sequential ones",
 
 TEST_CASE("CollisionWorld distance queries, mesh included, from several threads", "[threads][collision][mesh]") {
   const auto world = mixedWorld();
-  detail::Rng rng(5);
+  Rng rng(5);
   std::vector<Capsule> caps;
   for (int i = 0; i < 40; ++i) {
     const Eigen::Vector3d a = arcik::testing::randomPoint(rng, -100, 320);

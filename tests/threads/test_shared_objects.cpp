@@ -62,7 +62,7 @@ std::shared_ptr<const CollisionChecker> twoSpheres() {
 
 TEST_CASE("FK, Jacobian and capsule chains of one shared robot from several threads", "[threads][fk]") {
   const Robot robot = dcmSCdcr(5.0);
-  detail::Rng rng(3);
+  Rng rng(3);
   constexpr int n = 48;
   Eigen::MatrixXd qs(robot.numVariables(), n);
   for (int i = 0; i < n; ++i) qs.col(i) = arcik::testing::randomConfig(robot, rng);
@@ -164,7 +164,7 @@ TEST_CASE("the planning validity checker and motion validator are shared by thre
   const MotionPlanner mp(checker);
   const auto& si = mp.spaceInformation();
   const Robot& robot = checker->robot();
-  detail::Rng rng(11);
+  Rng rng(11);
   constexpr int n = 40;
   std::vector<Eigen::VectorXd> qs;
   for (int i = 0; i < n + 1; ++i) qs.push_back(arcik::testing::randomConfig(robot, rng, 0.5));

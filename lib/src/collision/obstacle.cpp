@@ -43,22 +43,24 @@ Obstacle Obstacle::box(const Eigen::Isometry3d& pose, const Eigen::Vector3d& siz
   return o;
 }
 
-Obstacle Obstacle::cylinder(const Eigen::Isometry3d& pose, double radius, double length) {
+namespace {
+// A shape of a radius and a length along its local z axis (cylinder, capsule).
+Obstacle axialShape(ShapeType type, const Eigen::Isometry3d& pose, double radius, double length) {
   Obstacle o;
-  o.type = ShapeType::Cylinder;
+  o.type = type;
   o.pose = pose;
   o.radius = radius;
   o.length = length;
   return o;
 }
+}  // namespace
+
+Obstacle Obstacle::cylinder(const Eigen::Isometry3d& pose, double radius, double length) {
+  return axialShape(ShapeType::Cylinder, pose, radius, length);
+}
 
 Obstacle Obstacle::capsule(const Eigen::Isometry3d& pose, double radius, double length) {
-  Obstacle o;
-  o.type = ShapeType::Capsule;
-  o.pose = pose;
-  o.radius = radius;
-  o.length = length;
-  return o;
+  return axialShape(ShapeType::Capsule, pose, radius, length);
 }
 
 Obstacle Obstacle::fromMesh(const Eigen::Isometry3d& pose, std::shared_ptr<const TriangleMesh> mesh) {

@@ -7,7 +7,20 @@
 #include <cstdlib>
 #include <cstring>
 
+#include "ik/number_text.hpp"
+
 namespace arcik {
+
+std::string detail::compactExponent(std::string s) {
+  for (const char* from : {"e+0", "e+", "e-0"}) {
+    const std::size_t at = s.find(from);
+    if (at != std::string::npos) {
+      s.replace(at, std::strlen(from), std::strcmp(from, "e-0") == 0 ? "e-" : "e");
+      break;
+    }
+  }
+  return s;
+}
 
 namespace {
 
@@ -22,15 +35,7 @@ std::string numberText(double x) {
     std::snprintf(buf, sizeof buf, "%.*g", precision, x);
     if (std::strtod(buf, nullptr) == x) break;
   }
-  std::string s = buf;
-  for (const char* from : {"e+0", "e+", "e-0"}) {
-    const std::size_t at = s.find(from);
-    if (at != std::string::npos) {
-      s.replace(at, std::strlen(from), std::strcmp(from, "e-0") == 0 ? "e-" : "e");
-      break;
-    }
-  }
-  return s;
+  return detail::compactExponent(buf);
 }
 
 std::string lowerText(std::string s) {
@@ -187,8 +192,8 @@ std::string ParamInfo::check(const ParamValue& value, ParamValue* out) const {
         for (std::size_t k = 0; k < values.size(); ++k)
           if (lowerText(std::get<std::string>(v)) == values[k]) index = static_cast<long long>(k);
       if (index < 0 || index >= static_cast<long long>(values.size()))
-        return "must be one of " + detail::joinedNames(values) + got() +
-               (is_text ? detail::paramDidYouMean(std::get<std::string>(v), values) : "");
+        return "must be one of " + joinedNames(values) + got() +
+               (is_text ? didYouMeanHint(std::get<std::string>(v), values) : "");
       if (out) *out = ParamValue(index);
       return "";
     }
@@ -196,9 +201,7 @@ std::string ParamInfo::check(const ParamValue& value, ParamValue* out) const {
   return "unknown type";
 }
 
-namespace detail {
-
-std::string paramDidYouMean(const std::string& word, const std::vector<std::string>& candidates) {
+std::string didYouMeanHint(const std::string& word, const std::vector<std::string>& candidates) {
   if (word.size() > 64) return "";
   // A nested parameter written without its prefix: "inertia" for "pso.inertia".
   for (const auto& c : candidates)
@@ -220,5 +223,4 @@ std::string joinedNames(const std::vector<std::string>& names) {
   return s;
 }
 
-}  // namespace detail
 }  // namespace arcik

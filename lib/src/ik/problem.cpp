@@ -78,7 +78,7 @@ void IkProblem::positionObjectives(const Eigen::Ref<const Eigen::MatrixXd>& q, W
   // column; with 8 lanes (AVX-512) only a tail of 1 past a multiple of 8 is (171 ns for 17
   // configurations batched, 139 + 24 ns for 16 batched and one scalar). The 2-lane (SSE2) build
   // uses the 4-lane rule, which was not measured for it.
-  const bool lanes8 = detail::fkWidestLanes() == 8;
+  const bool lanes8 = batchedFkLanes() == 8;
   const Eigen::Index rest = n % (lanes8 ? 8 : 16);
   const Eigen::Index tail = rest <= (lanes8 ? 1 : 3) ? rest : 0;
   if (n > tail) tipPositions(*robot_, q.leftCols(n - tail), tips.leftCols(n - tail));

@@ -86,10 +86,10 @@ class Registry {
       known.push_back(e.info.name);
       known.insert(known.end(), e.info.aliases.begin(), e.info.aliases.end());
     }
-    const std::string hint = detail::paramDidYouMean(lower(name), known);
+    const std::string hint = didYouMeanHint(lower(name), known);
     throw ParameterError("solver", "unknown solver '" + name.substr(0, 64) + "'" + hint +
                                        (hint.empty() ? "; known solvers: " : " (known solvers: ") +
-                                       detail::joinedNames(known) + (hint.empty() ? "" : ")"));
+                                       joinedNames(known) + (hint.empty() ? "" : ")"));
   }
 
   bool has(const std::string& name) const {
@@ -132,10 +132,10 @@ std::unique_ptr<Solver> makeSolver(const std::string& name, const ParamMap& para
   for (const auto& [key, value] : params) {
     (void)value;
     if (std::find(known.begin(), known.end(), key) != known.end()) continue;
-    const std::string hint = detail::paramDidYouMean(key, known);
+    const std::string hint = didYouMeanHint(key, known);
     throw ParameterError(key.substr(0, 64), "solver '" + e.info.name + "' has no parameter '" + key.substr(0, 64) + "'" +
                                                 (hint.empty() ? (known.empty() ? " (it has none)"
-                                                                               : " (known: " + detail::joinedNames(known) + ")")
+                                                                               : " (known: " + joinedNames(known) + ")")
                                                               : hint));
   }
   return e.factory(params);
@@ -179,11 +179,11 @@ std::string solverListText() {
   std::string s;
   for (const auto& i : registry().infos()) {
     s += i.name;
-    if (!i.aliases.empty()) s += " (also " + detail::joinedNames(i.aliases) + ")";
+    if (!i.aliases.empty()) s += " (also " + joinedNames(i.aliases) + ")";
     s += ": " + i.summary;
     std::vector<std::string> names;
     for (const auto& p : i.params) names.push_back(p.name);
-    s += names.empty() ? "; no parameters" : "; parameters: " + detail::joinedNames(names);
+    s += names.empty() ? "; no parameters" : "; parameters: " + joinedNames(names);
     s += "\n";
   }
   return s;

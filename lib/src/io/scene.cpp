@@ -16,11 +16,14 @@
 #include <limits>
 #include <sstream>
 
+#include "arcik/ik/params.hpp"
 #include "arcik/ik/solver_factory.hpp"
 #include "arcik/limits.hpp"
 #include "arcik/model/geometry.hpp"
 #include "arcik/model/presets.hpp"
 #include "arcik/planning/planner_factory.hpp"
+#include "ik/number_text.hpp"
+#include "io/scene_internal.hpp"
 
 namespace arcik {
 
@@ -141,45 +144,6 @@ std::string num(double x) {
   return buf;
 }
 
-std::string joined(const std::vector<std::string>& names) {
-  std::string s;
-  for (const auto& n : names) s += (s.empty() ? "" : ", ") + n;
-  return s;
-}
-
-// Optimal-string-alignment distance: Levenshtein plus adjacent transpositions, so "raduis" is
-// one edit from "radius".
-std::size_t editDistance(const std::string& a, const std::string& b) {
-  const std::size_t n = a.size(), m = b.size();
-  std::vector<std::vector<std::size_t>> d(n + 1, std::vector<std::size_t>(m + 1));
-  for (std::size_t i = 0; i <= n; ++i) d[i][0] = i;
-  for (std::size_t j = 0; j <= m; ++j) d[0][j] = j;
-  for (std::size_t i = 1; i <= n; ++i)
-    for (std::size_t j = 1; j <= m; ++j) {
-      const bool same = std::tolower(static_cast<unsigned char>(a[i - 1])) ==
-                        std::tolower(static_cast<unsigned char>(b[j - 1]));
-      d[i][j] = std::min({d[i - 1][j] + 1, d[i][j - 1] + 1, d[i - 1][j - 1] + (same ? 0 : 1)});
-      if (i > 1 && j > 1 && a[i - 1] == b[j - 2] && a[i - 2] == b[j - 1])
-        d[i][j] = std::min(d[i][j], d[i - 2][j - 2] + 1);
-    }
-  return d[n][m];
-}
-
-// "; did you mean 'radius'?" for a near miss (at most 2 edits, and fewer than half the word),
-// "" otherwise.
-std::string didYouMean(const std::string& word, const std::vector<std::string>& candidates) {
-  // A long word is no typo of a short name, and its table would cost its length squared.
-  if (word.size() > kEchoBytes) return "";
-  std::string best;
-  std::size_t best_d = std::numeric_limits<std::size_t>::max();
-  for (const auto& c : candidates) {
-    const std::size_t d = editDistance(word, c);
-    if (d < best_d) best_d = d, best = c;
-  }
-  const std::size_t limit = std::min<std::size_t>(2, std::max<std::size_t>(1, word.size() / 2));
-  return (!best.empty() && best_d <= limit) ? "; did you mean '" + best + "'?" : "";
-}
-
 std::string lower(std::string s) {
   std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return std::tolower(c); });
   return s;
@@ -220,17 +184,7 @@ const Range kWaypointSpacing{0.0, kMaxWaypointSpacingRad, true, " rad", kMinWayp
 const Range kAngle{-kTwoPi, kTwoPi, false, " rad", 0.0, true};
 
 // A limit as people write it: 1e9, 1e-6, 1000000.
-std::string limitText(double x) {
-  std::string s = num(x);
-  for (const char* from : {"e+0", "e+", "e-0"}) {
-    const std::size_t at = s.find(from);
-    if (at != std::string::npos) {
-      s.replace(at, std::strlen(from), std::strcmp(from, "e-0") == 0 ? "e-" : "e");
-      break;
-    }
-  }
-  return s;
-}
+std::string limitText(double x) { return detail::compactExponent(num(x)); }
 
 // YAML 1.2 core schema float syntax: [-+]? (.digits | digits[.digits*]) ([eE][-+]?digits)?
 bool isDecimalNumber(const std::string& s) {
@@ -490,9 +444,9 @@ class Parser {
   std::string choice(const Value& v, const std::vector<std::string>& known, const char* what) {
     const std::string s = lower(text(v));
     if (std::find(known.begin(), known.end(), s) == known.end()) {
-      const std::string hint = didYouMean(s, known);
+      const std::string hint = didYouMeanHint(s, known);
       fail(v, std::string("unknown ") + what + " '" + shown(v.node.Scalar()) + "'" +
-                  (hint.empty() ? "; known: " + joined(known) : hint + " (known: " + joined(known) + ")"));
+                  (hint.empty() ? "; known: " + joinedNames(known) : hint + " (known: " + joinedNames(known) + ")"));
     }
     return s;
   }
@@ -524,10 +478,10 @@ MapReader::MapReader(Parser& parser, const Value& map, const Keys& keys, const s
       parser.failAt(key.Mark(), entry.key,
                     "duplicate key (first given at line " + std::to_string(seen->second.mark.line + 1) + ")");
     if (std::find(allowed.begin(), allowed.end(), name) == allowed.end()) {
-      const std::string hint = didYouMean(name, allowed);
+      const std::string hint = didYouMeanHint(name, allowed);
       parser.failAt(key.Mark(), entry.key,
                     "unknown key" + context +
-                        (hint.empty() ? " (allowed: " + joined(allowed) + ")" : hint));
+                        (hint.empty() ? " (allowed: " + joinedNames(allowed) + ")" : hint));
     }
     entries_.emplace(name, entry);
   }
@@ -654,12 +608,12 @@ class SceneReader {
     for (const auto& s : shapeSpecs()) type_names.emplace_back(s.name);
     for (std::size_t i = 0; i < items.size(); ++i) {
       const Value& item = items[i];
-      if (!item.node.IsMap()) p_.fail(item, "expected a map with a 'type' (" + joined(type_names) + "), got " +
+      if (!item.node.IsMap()) p_.fail(item, "expected a map with a 'type' (" + joinedNames(type_names) + "), got " +
                                                 Parser::describe(item.node));
       // The type decides which keys are allowed, so read it before checking the others.
       Value type_value{static_cast<const Node&>(item.node)["type"], item.key + ".type", item.mark};
       if (!type_value.present())
-        p_.fail(type_value, "required key is missing (one of " + joined(type_names) + ")");
+        p_.fail(type_value, "required key is missing (one of " + joinedNames(type_names) + ")");
       type_value.mark = type_value.node.Mark();
       const std::string type = p_.choice(type_value, type_names, "obstacle type");
       const ShapeSpec& spec = *std::find_if(shapeSpecs().begin(), shapeSpecs().end(),
@@ -683,13 +637,13 @@ class SceneReader {
     const MapReader m(p_, v, kStartKeys);
     if (m.has("q") && m.has("theta")) p_.fail(m["theta"], "give the start as q or as theta (its older name), not both");
     if (!m.has("q") && !m.has("theta"))
-      p_.fail(v, "needs q: the start configuration, one value per variable (" + joined(robot.variableNames()) + ")");
+      p_.fail(v, "needs q: the start configuration, one value per variable (" + joinedNames(robot.variableNames()) + ")");
     const Value tv = m.has("q") ? m["q"] : m["theta"];
     const std::vector<Value> items = p_.list(tv);
     const std::vector<std::string> names = robot.variableNames();
     if (static_cast<int>(items.size()) != robot.numVariables())
       p_.fail(tv, "has " + std::to_string(items.size()) + " entries; robot '" + robot.name() + "' has " +
-                      std::to_string(robot.numVariables()) + " variables (" + joined(names) + ")");
+                      std::to_string(robot.numVariables()) + " variables (" + joinedNames(names) + ")");
     Eigen::VectorXd q(robot.numVariables());
     for (int i = 0; i < q.size(); ++i) {
       const Value& e = items[static_cast<std::size_t>(i)];

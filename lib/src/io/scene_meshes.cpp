@@ -5,6 +5,7 @@
 
 #include "arcik/collision/obstacle.hpp"
 #include "arcik/io/scene.hpp"
+#include "io/scene_internal.hpp"
 
 namespace arcik {
 

@@ -6,6 +6,7 @@
 
 #include "arcik/errors.hpp"
 #include "arcik/kinematics/forward_kinematics.hpp"
+#include "kinematics/fk_internal.hpp"
 #include "arc_rotation.hpp"
 
 namespace arcik {

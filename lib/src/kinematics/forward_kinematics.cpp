@@ -1,4 +1,5 @@
 #include "arcik/kinematics/forward_kinematics.hpp"
+#include "kinematics/fk_internal.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -383,40 +384,38 @@ ARCIK_INLINE void tipBlocks(const Robot& robot, const Eigen::Ref<const Eigen::Ma
 // build for such a CPU, ARCIK_NATIVE). Every width does the same IEEE operations lane by lane
 // (no FMA: this file is compiled with -ffp-contract=off), so all give the scalar FK's bits.
 // ARCIK_FK_LANES4 / ARCIK_FK_LANES8: the 4- / 8-lane kernel is built in.
+// The clone of tipBlocks at LANES lanes of vector type TYPE, its attributes ATTR (the target ISA
+// of a clone chosen at run time; none in a build for that ISA), and the run-time check for ISA.
+#define ARCIK_FK_CLONE(LANES, TYPE, ATTR)                                                                  \
+  ATTR void tipBlocks##LANES(const Robot& robot, const Eigen::Ref<const Eigen::MatrixXd>& q,               \
+                             Eigen::Ref<Matrix3X>& tips) {                                                 \
+    tipBlocks<detail::TYPE>(robot, q, tips);                                                               \
+  }
+#define ARCIK_FK_CPU_HAS(LANES, ISA)                         \
+  bool haveLanes##LANES() {                                  \
+    static const bool yes = __builtin_cpu_supports(ISA);     \
+    return yes;                                              \
+  }
 #if defined(__AVX512F__)
-void tipBlocks8(const Robot& robot, const Eigen::Ref<const Eigen::MatrixXd>& q, Eigen::Ref<Matrix3X>& tips) {
-  tipBlocks<detail::Double8>(robot, q, tips);
-}
+ARCIK_FK_CLONE(8, Double8, )
 bool haveLanes8() { return true; }
 #define ARCIK_FK_LANES8 1
 #elif defined(__GNUC__) && defined(__x86_64__)
-__attribute__((target("avx512f"))) void tipBlocks8(const Robot& robot, const Eigen::Ref<const Eigen::MatrixXd>& q,
-                                                   Eigen::Ref<Matrix3X>& tips) {
-  tipBlocks<detail::Double8>(robot, q, tips);
-}
-bool haveLanes8() {
-  static const bool yes = __builtin_cpu_supports("avx512f");
-  return yes;
-}
+ARCIK_FK_CLONE(8, Double8, __attribute__((target("avx512f"))))
+ARCIK_FK_CPU_HAS(8, "avx512f")
 #define ARCIK_FK_LANES8 1
 #endif
 #if defined(__AVX__)
-void tipBlocks4(const Robot& robot, const Eigen::Ref<const Eigen::MatrixXd>& q, Eigen::Ref<Matrix3X>& tips) {
-  tipBlocks<detail::Double4>(robot, q, tips);
-}
+ARCIK_FK_CLONE(4, Double4, )
 bool haveLanes4() { return true; }
 #define ARCIK_FK_LANES4 1
 #elif defined(__GNUC__) && defined(__x86_64__)
-__attribute__((target("avx2"))) void tipBlocks4(const Robot& robot, const Eigen::Ref<const Eigen::MatrixXd>& q,
-                                                Eigen::Ref<Matrix3X>& tips) {
-  tipBlocks<detail::Double4>(robot, q, tips);
-}
-bool haveLanes4() {
-  static const bool yes = __builtin_cpu_supports("avx2");
-  return yes;
-}
+ARCIK_FK_CLONE(4, Double4, __attribute__((target("avx2"))))
+ARCIK_FK_CPU_HAS(4, "avx2")
 #define ARCIK_FK_LANES4 1
 #endif
+#undef ARCIK_FK_CLONE
+#undef ARCIK_FK_CPU_HAS
 
 void tipBlocksAt(int lanes, const Robot& robot, const Eigen::Ref<const Eigen::MatrixXd>& q, Eigen::Ref<Matrix3X>& tips) {
   switch (lanes) {
@@ -432,7 +431,7 @@ void tipBlocksAt(int lanes, const Robot& robot, const Eigen::Ref<const Eigen::Ma
 }
 
 void tipBlocksBest(const Robot& robot, const Eigen::Ref<const Eigen::MatrixXd>& q, Eigen::Ref<Matrix3X>& tips) {
-  tipBlocksAt(detail::fkWidestLanes(), robot, q, tips);
+  tipBlocksAt(batchedFkLanes(), robot, q, tips);
 }
 
 }  // namespace
@@ -453,9 +452,7 @@ Matrix3X tipPositions(const Robot& robot, const Eigen::MatrixXd& q) {
   return tips;
 }
 
-namespace detail {
-
-int fkWidestLanes() {
+int batchedFkLanes() {
 #if defined(ARCIK_FK_LANES8)
   if (haveLanes8()) return 8;
 #endif
@@ -465,12 +462,14 @@ int fkWidestLanes() {
   return 2;
 }
 
+namespace detail {
+
 void tipPositionsLanes(const Robot& robot, const Eigen::Ref<const Eigen::MatrixXd>& q, Eigen::Ref<Matrix3X> tips,
                        int lanes) {
   if (lanes != 2 && lanes != 4 && lanes != 8) throw ParameterError("lanes", "must be 2, 4 or 8");
-  if (lanes > fkWidestLanes())
+  if (lanes > batchedFkLanes())
     throw ParameterError("lanes", std::to_string(lanes) + " lanes need a CPU with " + (lanes == 8 ? "AVX-512F" : "AVX2") +
-                                      " (see detail::fkWidestLanes)");
+                                      " (see batchedFkLanes)");
   if (q.rows() != robot.numVariables() || tips.cols() != q.cols()) {
     tipPositions(robot, q, tips);  // its errors
     return;

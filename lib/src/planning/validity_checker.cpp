@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <mutex>
 #include <queue>
+#include <vector>
 
 #include "arcik/errors.hpp"
 #include "arcik/ik/solver.hpp"
@@ -28,9 +30,28 @@ double motionStep(const Robot& robot, double delta_mm) {
   return 2.0 * delta_mm / tubeLipschitz(robot);
 }
 
-namespace detail {
+// Collision scratch buffers shared out to whichever thread asks (a tiny mutex-guarded pool).
+class CollisionValidityChecker::ScratchPool {
+ public:
+  // Thread safety: thread-safe (the free list is guarded by a mutex); a Lease belongs to one thread.
+  explicit ScratchPool(std::shared_ptr<const CollisionChecker> checker) : checker_(std::move(checker)) {}
+  struct Lease {
+    ScratchPool* pool;
+    std::unique_ptr<CollisionChecker::Scratch> scratch;
+    ~Lease() { pool->giveBack(std::move(scratch)); }
+    CollisionChecker::Scratch& operator*() { return *scratch; }
+  };
+  Lease borrow();
+  const CollisionChecker& checker() const { return *checker_; }
 
-ScratchPool::Lease ScratchPool::borrow() {
+ private:
+  void giveBack(std::unique_ptr<CollisionChecker::Scratch> s);
+  std::shared_ptr<const CollisionChecker> checker_;
+  std::mutex mutex_;
+  std::vector<std::unique_ptr<CollisionChecker::Scratch>> free_;
+};
+
+CollisionValidityChecker::ScratchPool::Lease CollisionValidityChecker::ScratchPool::borrow() {
   std::unique_ptr<CollisionChecker::Scratch> s;
   {
     std::lock_guard<std::mutex> lock(mutex_);
@@ -43,35 +64,37 @@ ScratchPool::Lease ScratchPool::borrow() {
   return Lease{this, std::move(s)};
 }
 
-void ScratchPool::giveBack(std::unique_ptr<CollisionChecker::Scratch> s) {
+void CollisionValidityChecker::ScratchPool::giveBack(std::unique_ptr<CollisionChecker::Scratch> s) {
   if (!s) return;
   std::lock_guard<std::mutex> lock(mutex_);
   free_.push_back(std::move(s));
 }
 
-}  // namespace detail
-
 CollisionValidityChecker::CollisionValidityChecker(const ompl::base::SpaceInformationPtr& si,
                                                    std::shared_ptr<const CollisionChecker> checker, double margin_mm)
     : ompl::base::StateValidityChecker(si), margin_(margin_mm), dim_(static_cast<int>(si->getStateDimension())),
-      pool_((checker ? checker : throw ParameterError("checker", "must not be null"))) {
+      pool_(std::make_unique<ScratchPool>(checker ? checker : throw ParameterError("checker", "must not be null"))) {
   require(std::isfinite(margin_mm) && margin_mm >= 0.0, "margin_mm", "must be a finite number >= 0");
-  if (pool_.checker().robot().numVariables() != dim_)
-    throw ParameterError("checker", "its robot has " + std::to_string(pool_.checker().robot().numVariables()) +
+  if (pool_->checker().robot().numVariables() != dim_)
+    throw ParameterError("checker", "its robot has " + std::to_string(pool_->checker().robot().numVariables()) +
                                         " variables; the state space has " + std::to_string(dim_));
   specs_.clearanceComputationType = ompl::base::StateValidityCheckerSpecs::EXACT;
 }
 
+CollisionValidityChecker::~CollisionValidityChecker() = default;
+
+const CollisionChecker& CollisionValidityChecker::checker() const { return pool_->checker(); }
+
 bool CollisionValidityChecker::isValid(const Eigen::VectorXd& q) const {
-  if (!pool_.checker().robot().withinBounds(q)) return false;
-  auto lease = pool_.borrow();
-  if (margin_ == 0.0) return !pool_.checker().inCollision(q, *lease);
-  return pool_.checker().clearance(q, *lease) > margin_;
+  if (!pool_->checker().robot().withinBounds(q)) return false;
+  auto lease = pool_->borrow();
+  if (margin_ == 0.0) return !pool_->checker().inCollision(q, *lease);
+  return pool_->checker().clearance(q, *lease) > margin_;
 }
 
 double CollisionValidityChecker::clearance(const Eigen::VectorXd& q) const {
-  auto lease = pool_.borrow();
-  return std::min(pool_.checker().clearance(q, *lease), 1e9);
+  auto lease = pool_->borrow();
+  return std::min(pool_->checker().clearance(q, *lease), 1e9);
 }
 
 bool CollisionValidityChecker::isValid(const ompl::base::State* state) const {

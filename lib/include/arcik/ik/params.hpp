@@ -300,12 +300,12 @@ class ParamDescription {
   std::vector<Rule> rules_;
 };
 
-namespace detail {
-// "; did you mean 'limit'?" for a near miss among `candidates` (at most 2 edits), else "".
-std::string paramDidYouMean(const std::string& word, const std::vector<std::string>& candidates);
-// "a, b, c".
+// The hint of an error message for a misspelt name: "; did you mean 'limit'?" when `word` is a
+// near miss of one of `candidates` (at most 2 edits, fewer than half the word, or a nested name
+// given without its prefix: "inertia" for "pso.inertia"), else "".
+std::string didYouMeanHint(const std::string& word, const std::vector<std::string>& candidates);
+// The names comma-separated, as error messages list them: "a, b, c".
 std::string joinedNames(const std::vector<std::string>& names);
-}  // namespace detail
 
 template <class P>
 const typename ParamDescription<P>::Field& ParamDescription<P>::field(const std::string& name) const {
@@ -314,9 +314,9 @@ const typename ParamDescription<P>::Field& ParamDescription<P>::field(const std:
     if (f.info.name == name) return f;
     names.push_back(f.info.name);
   }
-  const std::string hint = detail::paramDidYouMean(name, names);
+  const std::string hint = didYouMeanHint(name, names);
   throw ParameterError(name, "unknown parameter of " + struct_name_ +
-                                 (hint.empty() ? (names.empty() ? " (it has none)" : " (known: " + detail::joinedNames(names) + ")")
+                                 (hint.empty() ? (names.empty() ? " (it has none)" : " (known: " + joinedNames(names) + ")")
                                                : hint));
 }
 

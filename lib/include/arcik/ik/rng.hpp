@@ -79,8 +79,4 @@ class Rng {
   const double* zig_f_;
 };
 
-namespace detail {
-using Rng = arcik::Rng;  // the former name, kept while callers move over
-}
-
 }  // namespace arcik

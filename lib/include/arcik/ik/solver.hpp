@@ -91,9 +91,6 @@ struct SolveResult {
 //   3. creates one SearchContext (search_context.hpp) and calls search() with it,
 //   4. returns the context's best as the SolveResult.
 class SearchContext;
-namespace detail {
-using Search = SearchContext;  // the former name, kept while solvers move over
-}
 
 // Thread safety: immutable after construction; solve() is const and reentrant (one solver, any threads).
 class Solver {

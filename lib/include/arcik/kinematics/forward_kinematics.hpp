@@ -37,13 +37,8 @@ Eigen::Vector3d tipPosition(const Robot& robot, const Eigen::VectorXd& q);
 void tipPositions(const Robot& robot, const Eigen::Ref<const Eigen::MatrixXd>& q, Eigen::Ref<Matrix3X> tips);
 Matrix3X tipPositions(const Robot& robot, const Eigen::MatrixXd& q);
 
-namespace detail {
-// The batched FK's SIMD width on this CPU (2, 4 or 8 lanes), and tipPositions at a given width
-// no wider than that, for tests: every width gives the same tips bit for bit.
-int fkWidestLanes();
-void tipPositionsLanes(const Robot& robot, const Eigen::Ref<const Eigen::MatrixXd>& q, Eigen::Ref<Matrix3X> tips,
-                       int lanes);
-}  // namespace detail
+// The SIMD width tipPositions uses on this CPU: 2, 4 or 8 lanes (chosen at run time).
+int batchedFkLanes();
 
 // Tip frame; its z axis is the backbone tangent at the tip (for RotationConvention::paper only
 // when every phi is 0 or pi).
@@ -63,13 +58,5 @@ Matrix3X backbonePoints(const Robot& robot, const Eigen::VectorXd& q, int sample
 void positionJacobian(const Robot& robot, const Eigen::VectorXd& q, Matrix3X& jacobian,
                       Eigen::Vector3d* tip = nullptr);
 Matrix3X positionJacobian(const Robot& robot, const Eigen::VectorXd& q);
-
-namespace detail {
-// g = (1 - cos t)/t and h = sin t / t, and their derivatives, exact at t = 0.
-struct ArcShape {
-  double g, h, dg, dh, c, s;
-};
-ArcShape arcShape(double theta);
-}  // namespace detail
 
 }  // namespace arcik

@@ -18,7 +18,6 @@
 
 #include <atomic>
 #include <memory>
-#include <mutex>
 #include <ompl/base/MotionValidator.h>
 #include <ompl/base/SpaceInformation.h>
 #include <ompl/base/StateValidityChecker.h>
@@ -33,29 +32,6 @@ double tubeLipschitz(const Robot& robot);
 // Longest joint-space step (rad) that moves no tube point more than `delta_mm` (= 2 delta / lip).
 double motionStep(const Robot& robot, double delta_mm);
 
-namespace detail {
-// Collision scratch buffers shared out to whichever thread asks (a tiny mutex-guarded pool).
-class ScratchPool {
- public:
-  // Thread safety: thread-safe (the free list is guarded by a mutex); a Lease belongs to one thread.
-  explicit ScratchPool(std::shared_ptr<const CollisionChecker> checker) : checker_(std::move(checker)) {}
-  struct Lease {
-    ScratchPool* pool;
-    std::unique_ptr<CollisionChecker::Scratch> scratch;
-    ~Lease() { pool->giveBack(std::move(scratch)); }
-    CollisionChecker::Scratch& operator*() { return *scratch; }
-  };
-  Lease borrow();
-  const CollisionChecker& checker() const { return *checker_; }
-
- private:
-  void giveBack(std::unique_ptr<CollisionChecker::Scratch> s);
-  std::shared_ptr<const CollisionChecker> checker_;
-  std::mutex mutex_;
-  std::vector<std::unique_ptr<CollisionChecker::Scratch>> free_;
-};
-}  // namespace detail
-
 // Thread safety: thread-safe (per-call scratch from a mutex-guarded pool).
 class CollisionValidityChecker : public ompl::base::StateValidityChecker {
  public:
@@ -64,13 +40,15 @@ class CollisionValidityChecker : public ompl::base::StateValidityChecker {
   CollisionValidityChecker(const ompl::base::SpaceInformationPtr& si, std::shared_ptr<const CollisionChecker> checker,
                            double margin_mm = 0.0);
 
+  ~CollisionValidityChecker() override;
+
   bool isValid(const ompl::base::State* state) const override;
   // Minimum signed clearance in mm (negative: penetration); 1e9 when there is nothing to hit,
   // so OMPL's clearance objectives stay finite.
   double clearance(const ompl::base::State* state) const override;
 
   double margin() const { return margin_; }
-  const CollisionChecker& checker() const { return pool_.checker(); }
+  const CollisionChecker& checker() const;
   // The same checks on an Eigen configuration.
   bool isValid(const Eigen::VectorXd& q) const;
   double clearance(const Eigen::VectorXd& q) const;
@@ -78,7 +56,8 @@ class CollisionValidityChecker : public ompl::base::StateValidityChecker {
  private:
   double margin_;
   int dim_;
-  mutable detail::ScratchPool pool_;
+  class ScratchPool;  // collision scratch buffers handed out to whichever thread asks
+  std::unique_ptr<ScratchPool> pool_;
 };
 
 // Checks straight joint-space motions at a fixed step (motionStep), bisection order as OMPL's

@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "arcik/errors.hpp"
-#include "arcik/ik/search.hpp"
+#include "arcik/ik/search_context.hpp"
 #include "ik/kernels/aco_archive.hpp"
 #include "arcik/ik/solver_params.hpp"
 
@@ -22,7 +22,7 @@ namespace {
 // A Gaussian sample N(mu, sd) within [lo, hi], by drawing again until inside. mu is inside and
 // sd is at most xi times the range, so each draw lands inside with probability >= ~0.3 (for
 // xi = 0.85); after 64 misses (only for a huge xi) the last draw is clamped. sd = 0 gives mu.
-double truncatedNormal(detail::Rng& rng, double mu, double sd, double lo, double hi) {
+double truncatedNormal(Rng& rng, double mu, double sd, double lo, double hi) {
   double y = mu;
   if (sd > 0.0) {
     for (int attempt = 0; attempt < 64; ++attempt) {
@@ -39,7 +39,7 @@ double truncatedNormal(detail::Rng& rng, double mu, double sd, double lo, double
 // ACO_R (Socha & Dorigo 2008, Sec. 3). The archive's bookkeeping (its sorted update, the
 // spreads computed once per guide) is the kernel kernels/aco_archive.hpp, held bit for bit to
 // its plain form.
-void AcoSolver::search(detail::Search& s) const {
+void AcoSolver::search(SearchContext& s) const {
   const int d = s.dim(), m = s.populationSize();  // m ants per iteration
   const int k = params_.archive_size > 0 ? params_.archive_size : m;
   const double q = params_.q, xi = params_.xi;

@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "arcik/errors.hpp"
-#include "arcik/ik/search.hpp"
+#include "arcik/ik/search_context.hpp"
 #include "ik/kernels/ga_breed.hpp"
 #include "arcik/ik/solver_params.hpp"
 
@@ -23,7 +23,7 @@ GaSolver::GaSolver(GaParams params) : params_(params) { params_.validate(); }
 // the population with the children of tournament-selected pairs. The draws of a generation are
 // made here, in a fixed order; the operators they drive run in the breeding kernel
 // (kernels/ga_breed.hpp), which its plain loop GaBreeding::breedReference() holds bit for bit.
-void GaSolver::search(detail::Search& s) const {
+void GaSolver::search(SearchContext& s) const {
   const int n = s.populationSize(), d = s.dim();
   require(params_.elite_count < n, "GaParams::elite_count",
           "must be < SolveOptions::population (" + std::to_string(n) + ")");

@@ -5,8 +5,9 @@
 #include <limits>
 
 #include "arcik/errors.hpp"
-#include "arcik/ik/search.hpp"
+#include "arcik/ik/search_context.hpp"
 #include "arcik/ik/solver_params.hpp"
+#include "ik/solvers/lm_run.hpp"
 
 namespace arcik {
 
@@ -14,7 +15,7 @@ void LmParams::validate() const { lmParameters().validate(*this); }
 
 LmSolver::LmSolver(LmParams params) : params_(params) { params_.validate(); }
 
-void LmSolver::search(detail::Search& s) const {
+void LmSolver::search(SearchContext& s) const {
   detail::LevenbergMarquardt lm(s, params_);
   Eigen::VectorXd q(s.dim());
   if (s.options().initial_guess)
@@ -39,13 +40,13 @@ namespace {
 // Up to this cost of the dense normal equations (m n^2 for J^T J, n^3 for the factorisation)
 // they are formed and factorised; beyond, conjugate gradients (run()).
 constexpr double kDenseWork = 4e6;
-bool denseSolve(const Search& s) {
+bool denseSolve(const SearchContext& s) {
   const double m = s.problem().numResiduals(), n = s.dim();
   return (m + n) * n * n <= kDenseWork;
 }
 }  // namespace
 
-LevenbergMarquardt::LevenbergMarquardt(Search& s, const LmParams& params)
+LevenbergMarquardt::LevenbergMarquardt(SearchContext& s, const LmParams& params)
     : s_(s), p_(params), dense_(denseSolve(s)), g_(s.dim()), step_(s.dim()), q_trial_(s.dim()),
       h_(dense_ ? s.dim() : 0, dense_ ? s.dim() : 0), ldlt_(dense_ ? s.dim() : 0),
       frozen_(static_cast<std::size_t>(s.dim())) {}

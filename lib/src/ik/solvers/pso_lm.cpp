@@ -1,8 +1,9 @@
 #include "arcik/ik/solvers/pso_lm.hpp"
 
 #include "arcik/errors.hpp"
-#include "arcik/ik/search.hpp"
+#include "arcik/ik/search_context.hpp"
 #include "arcik/ik/solver_params.hpp"
+#include "ik/solvers/lm_run.hpp"
 #include "ik/solvers/pso_swarm.hpp"
 
 namespace arcik {
@@ -11,7 +12,7 @@ void PsoLmParams::validate() const { psoLmParameters().validate(*this); }
 
 PsoLmSolver::PsoLmSolver(PsoLmParams params) : params_(params) { params_.validate(); }
 
-void PsoLmSolver::search(detail::Search& s) const {
+void PsoLmSolver::search(SearchContext& s) const {
   detail::Swarm swarm(s, params_.pso);
   detail::LevenbergMarquardt lm(s, params_.lm);
   Eigen::VectorXd q = swarm.globalBest();

@@ -40,7 +40,7 @@ class AcoSolver final : public Solver {
   const AcoParams& params() const { return params_; }
 
  protected:
-  void search(detail::Search& s) const override;
+  void search(SearchContext& s) const override;
 
  private:
   AcoParams params_;

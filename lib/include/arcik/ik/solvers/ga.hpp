@@ -53,7 +53,7 @@ class GaSolver final : public Solver {
 
  protected:
   // Throws ParameterError when elite_count or tournament_size do not fit the population.
-  void search(detail::Search& s) const override;
+  void search(SearchContext& s) const override;
 
  private:
   GaParams params_;

@@ -6,10 +6,6 @@
 // damped normal equations densely (LDLT); large ones (many sections, many capsules) by
 // conjugate gradients, which can stop between iterations (docs/solvers.md).
 
-#include <Eigen/Cholesky>
-#include <Eigen/Core>
-#include <vector>
-
 #include "arcik/ik/solver.hpp"
 
 namespace arcik {
@@ -38,37 +34,10 @@ class LmSolver final : public Solver {
   const LmParams& params() const { return params_; }
 
  protected:
-  void search(detail::Search& s) const override;
+  void search(SearchContext& s) const override;
 
  private:
   LmParams params_;
 };
 
-namespace detail {
-
-// One local LM run at a time, reusing its buffers (no allocation per step).
-// Thread safety: not thread-safe; one object per solve call (scratch state).
-class LevenbergMarquardt {
- public:
-  LevenbergMarquardt(Search& s, const LmParams& params);
-  // Refines q (within bounds) in place; returns its objective (+inf if the budget ran out first).
-  // With stop_at_tolerance, stops once the search has converged.
-  double run(Eigen::VectorXd& q);
-
- private:
-  // The step of the damped system by conjugate gradients into step_; false when a stop
-  // condition ended it.
-  bool solveCg(double lambda);
-
-  Search& s_;
-  const LmParams& p_;
-  bool dense_;  // normal equations formed and factorised (small problems)
-  Eigen::VectorXd r_, r_trial_, g_, step_, q_trial_;
-  Eigen::MatrixXd jac_, jac_trial_, h_;
-  Eigen::LDLT<Eigen::MatrixXd> ldlt_;
-  Eigen::VectorXd res_, dir_, jd_, ad_;  // conjugate gradients
-  std::vector<char> frozen_;
-};
-
-}  // namespace detail
 }  // namespace arcik

@@ -28,7 +28,7 @@ class PsoLmSolver final : public Solver {
   const PsoLmParams& params() const { return params_; }
 
  protected:
-  void search(detail::Search& s) const override;
+  void search(SearchContext& s) const override;
 
  private:
   PsoLmParams params_;
