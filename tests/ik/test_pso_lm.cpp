@@ -2,7 +2,7 @@
 #include <memory>
 
 #include "arcik/errors.hpp"
-#include "arcik/ik/closeness_term.hpp"
+#include "arcik/cost/closeness_term.hpp"
 #include "arcik/ik/solvers/levenberg_marquardt.hpp"
 #include "arcik/ik/solvers/pso_lm.hpp"
 #include "arcik/ik/rng.hpp"
@@ -49,7 +49,7 @@ TEST_CASE("LM and hybrid parameters are validated", "[solver][lm]") {
 TEST_CASE("the hybrid converges to 1e-6 mm on random reachable targets", "[solver][pso_lm]") {
   const Robot robot = dcmSCdcr();
   const PsoLmSolver solver;
-  detail::Rng rng(2024);
+  Rng rng(2024);
   int converged = 0;
   const int n = 200;
   for (int i = 0; i < n; ++i) {
@@ -76,7 +76,7 @@ TEST_CASE("LM polishes to machine precision from a nearby start", "[solver][lm]"
   const SolveResult r = LmSolver().solve(IkProblem(robot, tipPosition(robot, q)), o);
   CHECK(r.converged());
   CHECK(r.error_mm < 1e-10);
-  CHECK(r.evaluations < 20);  // quadratic convergence: a handful of Jacobians
+  CHECK(r.evaluations < 20 * (1 + 4));  // quadratic convergence: a handful of Jacobians (1 + n each)
 }
 
 // ------------------------------------------------------------------ budget semantics (LM, pso_lm)
@@ -104,13 +104,15 @@ TEST_CASE("lm and pso_lm with stop_at_tolerance=false spend the whole budget", "
     CHECK(early.converged());
     CHECK(early.iterations < o.iterations);
     CHECK(early.evaluations < full.evaluations);
-    // An evaluation cap: reached exactly.
+    // An evaluation cap: never exceeded, and the search stops only when it cannot pay for the
+    // next residual with its Jacobian (1 + n evaluations).
     o.stop_at_tolerance = false;
     o.iterations = 1000000;
     o.max_evaluations = 3000;
     const SolveResult capped = solver->solve(problem, o);
     CHECK(capped.converged());
-    CHECK(capped.evaluations == o.max_evaluations);
+    CHECK(capped.evaluations <= o.max_evaluations);
+    CHECK(capped.evaluations > o.max_evaluations - (1 + problem.robot().numVariables()));
     // A time limit: run until it.
     o.max_evaluations = 0;
     o.time_limit_ms = 30.0;
@@ -123,8 +125,9 @@ TEST_CASE("lm and pso_lm with stop_at_tolerance=false spend the whole budget", "
 
 // Hand counts: with LmParams::max_iterations = 1 a local run is the Jacobian at its start and one
 // trial step (each of the 3 sampled starts is far from a minimum, so the step is never below
-// min_step): 2 residual evaluations, the analytic position Jacobian counted with its residual.
-// With a term of the variables, each Jacobian adds one residual per forward-difference column.
+// min_step): 2 residuals with their Jacobians. The analytic position Jacobian is counted as its
+// cost, the n residuals of a forward-difference Jacobian (1 + n per residual with it); a term of
+// the variables adds one residual per forward-difference column of its rows (1 + 2 n).
 TEST_CASE("lm and pso_lm evaluations equal a hand count", "[solver][lm][pso_lm]") {
   const Robot robot = dcmSCdcr();
   const int n = robot.numVariables();
@@ -138,18 +141,25 @@ TEST_CASE("lm and pso_lm evaluations equal a hand count", "[solver][lm][pso_lm]"
   o.iterations = 3;
   o.population = 7;
   o.tolerance_mm = 1e-12;  // not reached in one step: no early end in either mode
+  const int jac = 1 + n, jac_term = 1 + 2 * n;
   // lm: the start (1), then per iteration the run's Jacobian and its trial (2 each).
-  CHECK(LmSolver(one_step).solve(plain, o).evaluations == 1 + 3 * 2);
-  CHECK(LmSolver(one_step).solve(with_term, o).evaluations == 1 + 3 * 2 * (1 + n));
+  CHECK(LmSolver(one_step).solve(plain, o).evaluations == 1 + 3 * 2 * jac);
+  CHECK(LmSolver(one_step).solve(with_term, o).evaluations == 1 + 3 * 2 * jac_term);
   // pso_lm, polishing after every swarm iteration: the swarm's initialisation (population), the
   // first polish (2), then per iteration a swarm step (population) and a polish (2).
   PsoLmParams hp;
   hp.lm = one_step;
   hp.polish_every = 1;
-  CHECK(PsoLmSolver(hp).solve(plain, o).evaluations == 7 + 2 + 3 * (7 + 2));
-  CHECK(PsoLmSolver(hp).solve(with_term, o).evaluations == 7 + 2 * (1 + n) + 3 * (7 + 2 * (1 + n)));
+  CHECK(PsoLmSolver(hp).solve(plain, o).evaluations == 7 + 2 * jac + 3 * (7 + 2 * jac));
+  CHECK(PsoLmSolver(hp).solve(with_term, o).evaluations == 7 + 2 * jac_term + 3 * (7 + 2 * jac_term));
   // The same counts with stop_at_tolerance (the tolerance is not reached).
   o.stop_at_tolerance = true;
-  CHECK(LmSolver(one_step).solve(plain, o).evaluations == 1 + 3 * 2);
-  CHECK(PsoLmSolver(hp).solve(plain, o).evaluations == 7 + 2 + 3 * (7 + 2));
+  CHECK(LmSolver(one_step).solve(plain, o).evaluations == 1 + 3 * 2 * jac);
+  CHECK(PsoLmSolver(hp).solve(plain, o).evaluations == 7 + 2 * jac + 3 * (7 + 2 * jac));
+  // A cap that cannot pay for the next Jacobian ends the search there, below the cap.
+  o.stop_at_tolerance = false;
+  o.max_evaluations = 1 + jac + 2;
+  const SolveResult capped = LmSolver(one_step).solve(plain, o);
+  CHECK(capped.evaluations == 1 + jac);
+  CHECK(capped.status == SolveStatus::BudgetExhausted);
 }

@@ -145,17 +145,27 @@ TEST_CASE("E21 evaluations are the real evaluations of the terms; the cap is nev
   std::atomic<long long> calls{0};
   IkProblem problem(dcmSCdcr(), Eigen::Vector3d(60, 60, 270));
   problem.addTerm(std::make_shared<CountingTerm>(&calls));
+  const long long n = problem.robot().numVariables();
   for (const auto& name : solverNames()) {
     DYNAMIC_SECTION(name) {
       const auto solver = makeSolver(name);
+      // lm and pso_lm count an analytic position Jacobian as the n residuals it replaces: n
+      // evaluations per Jacobian that call no term.
+      const bool jacobians = name == "lm" || name == "pso_lm";
+      auto termCallsMatch = [&](const SolveResult& res) {
+        if (!jacobians) return calls == res.evaluations + 1;
+        const long long uncalled = res.evaluations + 1 - calls;
+        return uncalled >= 0 && uncalled % n == 0;
+      };
       SolveOptions o;
       o.iterations = 30;
       o.tolerance_mm = 0.0;  // no convergence check re-evaluates the terms at a new best
       calls = 0;
       SolveResult r = solver->solve(problem, o);
       INFO(r.report());
-      // Every counted evaluation called the term once, and so did the report of the best.
-      CHECK(calls == r.evaluations + 1);
+      // Every counted evaluation called the term once (but the Jacobians' analytic part), and so
+      // did the report of the best.
+      CHECK(termCallsMatch(r));
       CHECK(r.evaluations > o.iterations);
 
       for (const long long cap : {1LL, 7LL, 97LL, 1000LL}) {
@@ -163,22 +173,27 @@ TEST_CASE("E21 evaluations are the real evaluations of the terms; the cap is nev
         calls = 0;
         r = solver->solve(problem, o);
         INFO("cap " << cap << ": " << r.report());
-        CHECK(calls == r.evaluations + 1);
+        CHECK(termCallsMatch(r));
         CHECK(r.evaluations <= cap);
+        // lm and pso_lm stop before a residual with its Jacobian (1 + n) that the cap cannot pay.
         if (r.status == SolveStatus::BudgetExhausted && r.message.find("evaluation cap") != std::string::npos)
-          CHECK(r.evaluations == cap);
+          CHECK(r.evaluations > cap - (jacobians ? 1 + n : 1));
       }
     }
   }
-  // LM's difference Jacobian: 1 + n evaluations for one step (n = 4 variables here), each counted.
+  // One LM run: the start (1 evaluation, 1 term call), then whole Jacobians, each 1 + 2n
+  // evaluations (r(q) with the analytic position Jacobian as 1 + n, n difference columns of the
+  // term) and 1 + n term calls; and the report of the best.
   const auto lm = makeSolver("lm");
   SolveOptions o;
   o.iterations = 1;
   o.tolerance_mm = 0.0;
   calls = 0;
   const SolveResult r = lm->solve(problem, o);
-  CHECK(calls == r.evaluations + 1);
-  CHECK(r.evaluations % (1 + problem.robot().numVariables()) == 1);  // the start, then whole Jacobians
+  CHECK(r.evaluations % (1 + 2 * n) == 1);
+  const long long steps = r.evaluations / (1 + 2 * n);
+  CHECK(steps > 0);
+  CHECK(calls == 1 + steps * (1 + n) + 1);
 }
 
 TEST_CASE("E22 time limits at the extremes mean what they say", "[stop][solver][planning]") {

@@ -138,6 +138,12 @@ void SearchContext::evaluateBatch(const Eigen::Ref<const Eigen::MatrixXd>& x, Ei
 bool SearchContext::residualsAndJacobian(const Eigen::VectorXd& q, Eigen::VectorXd& r, Eigen::MatrixXd& jac) {
   if (!budgetLeft()) return false;
   const int m = problem_.numResiduals(), n = dim();
+  // r(q) with its analytic position Jacobian costs what r(q) and a forward-difference Jacobian
+  // would: 1 + n evaluations. A cap that cannot pay for them all ends the search here.
+  if (options_.max_evaluations > 0 && evaluations_ + 1 + n > options_.max_evaluations) {
+    stop_ = Stop::Evaluations;
+    return false;
+  }
   if (r.size() != m) r.resize(m);
   if (jac.rows() != m || jac.cols() != n) jac.resize(m, n);
   Eigen::Vector3d tip;
@@ -147,7 +153,7 @@ bool SearchContext::residualsAndJacobian(const Eigen::VectorXd& q, Eigen::Vector
   if (m == 3) jac = -jpos_;
   problem_.residuals(q, ws_);
   r = ws_.residuals;
-  ++evaluations_;
+  evaluations_ += 1 + n;
   bool complete = true;
   if (m > 3) {
     // Terms have no analytic derivative in general; forward differences, one step per variable,

@@ -96,11 +96,12 @@ class SearchContext {
   double elapsedMs() const;
 
   // The stacked residual vector r(q) (position x_d - x(q) first, then the terms) and its
-  // Jacobian dr/dq: analytic for the position, forward differences for the terms. Counts one
-  // evaluation for r(q) (the analytic position Jacobian comes with it) and one per difference
-  // column when there are terms (1 + dim() in all), and tracks the best like evaluate(). Returns
-  // false once the budget is spent or a stop condition holds, before r(q) (touching nothing) or
-  // between the columns (the Jacobian is then incomplete; r(q) was counted and tracked).
+  // Jacobian dr/dq: analytic for the position, forward differences for the terms. Counts
+  // 1 + dim() evaluations for r(q) with its analytic position Jacobian (what r(q) and a forward-
+  // difference Jacobian cost), plus one per difference column when there are terms (1 + 2 dim()
+  // in all), and tracks the best like evaluate(). Returns false once the budget is spent, a stop
+  // condition holds or the evaluation cap cannot pay for 1 + dim() more, before r(q) (touching
+  // nothing), or between the columns (the Jacobian is then incomplete; r(q) was counted and tracked).
   // `r` and `jac` are resized only when their shape differs.
   bool residualsAndJacobian(const Eigen::VectorXd& q, Eigen::VectorXd& r, Eigen::MatrixXd& jac);
 
