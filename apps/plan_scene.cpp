@@ -135,7 +135,8 @@ int run(int argc, char** argv) {
   }
   const arcik::ParamMap cli_params = arcik::app::parseParamOptions(param_texts);
   if (!planner_name.empty()) {
-    planner_name = lower(planner_name);
+    std::transform(planner_name.begin(), planner_name.end(), planner_name.begin(),
+                   [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
     const auto known = arcik::plannerNames();
     if (std::find(known.begin(), known.end(), planner_name) == known.end())
       throw BadInput("--planner: unknown planner '" + planner_name.substr(0, 40) + "'" +
