@@ -42,6 +42,7 @@ std::vector<IkProblem> problems() {
   std::vector<IkProblem> out;
   out.emplace_back(dcmSCdcr(), kPaperTarget);
   std::vector<Section> s = dcmSCdcr().sections();
+  s[1].phi = 0.0;  // a free plane has no fixed phi
   s[1].phi_free = true;
   IkProblem free_plane(Robot(s, "free plane"), Eigen::Vector3d(50, -40, 250));
   free_plane.addTerm(std::make_shared<ClosenessTerm>(Eigen::VectorXd::Constant(5, 0.1), 1e-3));
