@@ -76,7 +76,7 @@ void IkProblem::positionObjectives(const Eigen::Ref<const Eigen::MatrixXd>& q, W
   // column by column: with 4 lanes a tail of at most 3 past a multiple of 16 (GA's 16 + 2
   // children), with 8 lanes (AVX-512) a tail of 1 past a multiple of 8; the 2-lane (SSE2) build
   // uses the 4-lane rule (the measurements: docs/performance.md).
-  const bool lanes8 = detail::fkWidestLanes() == 8;
+  const bool lanes8 = batchedFkLanes() == 8;
   const Eigen::Index rest = n % (lanes8 ? 8 : 16);
   const Eigen::Index tail = rest <= (lanes8 ? 1 : 3) ? rest : 0;
   if (n > tail) tipPositions(*robot_, q.leftCols(n - tail), tips.leftCols(n - tail));
