@@ -10,14 +10,9 @@
 
 namespace arcik {
 
-// The defaults are tuned on the paper's target [60, 60, 270] with its 20 x 80 budget, over 1000
-// seeds: with NSGA-II's textbook values (binary tournament, pc 0.9, eta_c 15, p_m 1/D, eta_m 20,
-// SBX on half the variables) the GA stalls around 1 mm and 64% of seeds end above 0.5 mm; the
-// stronger selection, wide SBX and frequent fine mutation below bring that to about 1%. The
-// tournament size was chosen from a sweep of 4-8 x elites 1-3 x eta_m 200/300 x p_m 0.5/0.75
-// (1000 seeds each) and checked on 300 random reachable targets: 6 lowers the median, p90 and
-// p99 errors alike (paper target: 0.084, 0.22, 1.0 mm against 0.11, 0.24, 2.1 mm with 4;
-// random targets: median 0.089 against 0.13 mm, p90 0.49 against 0.73 mm).
+// The defaults are tuned on the paper's target with its 20 x 80 budget: stronger selection, wide
+// SBX and frequent fine mutation than NSGA-II's textbook values, which stall on the IK valley
+// (the sweep and its figures: docs/solvers.md, GA).
 // Thread safety: a value type; distinct objects may be used concurrently, one object not.
 struct GaParams {
   // Individuals per tournament, drawn without replacement (Goldberg & Deb 1991; pagmo2 sga
@@ -27,7 +22,7 @@ struct GaParams {
   double crossover_probability = 1.0;
   // Probability that SBX touches each variable of a crossed pair. Deb's NSGA-II code and
   // pagmo2 use 0.5, a uniform crossover mixing parents' genes; on IK, where the solutions form
-  // a curved valley, mixing genes of distant parents lands off the valley: 1.0 measured better.
+  // a curved valley, mixing genes of distant parents lands off the valley, so every variable is crossed.
   double sbx_variable_probability = 1.0;
   // SBX distribution index (Deb & Agrawal 1995; pagmo2 sga's default is 1, NSGA-II uses 15-20):
   // small values spread children widely around the parents.
