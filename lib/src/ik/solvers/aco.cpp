@@ -43,7 +43,6 @@ void AcoSolver::search(SearchContext& s) const {
   const int d = s.dim(), m = s.populationSize();  // m ants per iteration
   const int k = params_.archive_size > 0 ? params_.archive_size : m;
   const double q = params_.q, xi = params_.xi;
-  auto& rng = s.rng();
   const double* lo = s.lower().data();
   const double* hi = s.upper().data();
 
@@ -67,6 +66,8 @@ void AcoSolver::search(SearchContext& s) const {
     cumulative[l] = total;
   }
 
+  // The generator is a local copy in the loop (its state stays in registers), written back after.
+  Rng rng = s.rng();
   while (s.nextIteration()) {
     for (int a = 0; a < m; ++a) {
       // Each ant chooses its guiding solution s_l with probability p_l (roulette wheel) ...
@@ -85,6 +86,7 @@ void AcoSolver::search(SearchContext& s) const {
     // Archive update: the m ants join the archive, and the best k are kept.
     archive.keepBest();
   }
+  s.rng() = rng;
 }
 
 }  // namespace arcik
