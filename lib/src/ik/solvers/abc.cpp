@@ -48,7 +48,6 @@ void abcSearch(SearchContext& s, const AbcParams& params) {
   // k != i, so a colony of 2 or 3 still gets two sources.
   const int sn = std::max(2, s.populationSize() / 2);
   const long long limit = params.limit > 0 ? params.limit : static_cast<long long>(sn) * d;
-  auto& rng = s.rng();
   const double* lo = s.lower().data();
   const double* hi = s.upper().data();
 
@@ -56,6 +55,9 @@ void abcSearch(SearchContext& s, const AbcParams& params) {
   Eigen::MatrixXd x;
   Eigen::VectorXd fx;
   s.initPopulation(x, fx, sn);
+  // The bees' draws come from a local copy of the generator (its state stays in registers); the
+  // context's generator is brought up to date around the scouts' draws and at the end.
+  Rng rng = s.rng();
   Eigen::VectorXi trials = Eigen::VectorXi::Zero(sn);
   Eigen::VectorXd cumulative(sn), scout(d);
   Eigen::MatrixXd cand(d, sn);
@@ -170,12 +172,15 @@ void abcSearch(SearchContext& s, const AbcParams& params) {
     // (Karaboga's code tests trial >= limit) and replaced by a random one (Eq. 3).
     Eigen::Index worn;
     if (trials.maxCoeff(&worn) >= limit) {
+      s.rng() = rng;
       s.randomPoint(scout);
+      rng = s.rng();
       x.col(worn) = scout;
       fx[worn] = s.evaluate(scout);
       trials[worn] = 0;
     }
   }
+  s.rng() = rng;
 }
 
 }  // namespace
