@@ -55,7 +55,7 @@ void Swarm::step() {
   // The draws do not depend on any outcome: one iteration's are made first, in the order of
   // the particle loop (particle by particle, dimension by dimension), as the factors c1 r1 and
   // c2 r2 of Eq. 9 (r1, r2 per dimension as in Kennedy & Eberhart, 32 bits each).
-  auto& rng = s_.rng();
+  Rng rng = s_.rng();  // a local copy (its state stays in registers), written back below
   if (pulls_.empty()) {
     // Here, not in the constructor: the hybrid's solves mostly converge before a first step.
     xnext_.resize(x_.rows(), x_.cols());
@@ -70,6 +70,7 @@ void Swarm::step() {
     pulls_[k] = c1 * r1;
     social_pulls_[k] = c2 * r2;
   }
+  s_.rng() = rng;
   // Particle i's move with the current global best g, into xnext_ and vnext_ (raw pointers and
   // sizes copied into the lambda: through members every store could alias them):
   //   v_i = w v_i + c1 r1 (p_i - x_i) + c2 r2 (g - x_i)   (paper Eq. 9; w: Shi & Eberhart 1998)
