@@ -16,6 +16,7 @@
 #include <thread>
 #include <variant>
 
+#include "arcik/ik/params.hpp"
 #include "app_main.hpp"
 
 namespace arcik::app {
@@ -126,29 +127,9 @@ std::string versionText(const std::string& program) {
 }
 
 std::string didYouMean(const std::string& word, const std::vector<std::string>& known) {
-  // Levenshtein distance, one row at a time.
-  auto distance = [](const std::string& a, const std::string& b) {
-    std::vector<std::size_t> row(b.size() + 1);
-    for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
-    for (std::size_t i = 1; i <= a.size(); ++i) {
-      std::size_t diag = row[0];
-      row[0] = i;
-      for (std::size_t j = 1; j <= b.size(); ++j) {
-        const std::size_t up = row[j];
-        row[j] = std::min({row[j] + 1, row[j - 1] + 1, diag + (a[i - 1] == b[j - 1] ? 0 : 1)});
-        diag = up;
-      }
-    }
-    return row[b.size()];
-  };
-  const std::string w = word.substr(0, 64);
-  std::size_t best = std::numeric_limits<std::size_t>::max();
-  std::string nearest;
-  for (const std::string& k : known) {
-    const std::size_t d = distance(w, k);
-    if (d < best) best = d, nearest = k;
-  }
-  return !nearest.empty() && best <= std::max<std::size_t>(2, w.size() / 3) ? " (did you mean '" + nearest + "'?)" : "";
+  // The library's near-miss rule (arcik/ik/params.hpp), in the parenthesised form of these messages.
+  const std::string hint = didYouMeanHint(word, known);  // "; did you mean 'x'?" or ""
+  return hint.empty() ? "" : " (" + hint.substr(2) + ")";
 }
 
 ScriptOutcome runScript(const std::vector<std::string>& args, bool quiet, const Interruption& stop) {

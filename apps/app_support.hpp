@@ -77,8 +77,8 @@ std::string scenePath(const std::string& name);
 // "<program> (arcik) 0.1.0" and, when the source was a git checkout at configure time,
 // " (git <describe>)"; no path.
 std::string versionText(const std::string& program);
-// " (did you mean 'x'?)" for the known name nearest to `word` in edit distance, when it is
-// close enough (at most 2 edits, or a third of the word); "" otherwise.
+// " (did you mean 'x'?)" for the known name nearest to `word`, by the library's near-miss rule
+// (arcik::didYouMeanHint); "" otherwise.
 std::string didYouMean(const std::string& word, const std::vector<std::string>& known);
 
 }  // namespace arcik::app
