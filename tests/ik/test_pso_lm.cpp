@@ -40,6 +40,10 @@ TEST_CASE("LM and hybrid parameters are validated", "[solver][lm]") {
   CHECK(lm([](LmParams& p) { p.initial_damping = 0; }) == "LmParams::initial_damping");
   CHECK(lm([](LmParams& p) { p.min_step = -1; }) == "LmParams::min_step");
   CHECK(lm([](LmParams& p) { p.max_damping = INFINITY; }) == "LmParams::max_damping");
+  CHECK(lm([](LmParams& p) { p.stall_iterations = -1; }) == "LmParams::stall_iterations");
+  CHECK(lm([](LmParams& p) { p.stall_decrease = 1.0; }) == "LmParams::stall_decrease");
+  CHECK(lm([](LmParams& p) { p.gradient_tolerance = -1e-3; }) == "LmParams::gradient_tolerance");
+  CHECK(lm([](LmParams& p) { p.gradient_tolerance = NAN; }) == "LmParams::gradient_tolerance");
   auto hy = [](auto set) { return fieldOf([&] { PsoLmParams p; set(p); PsoLmSolver s(p); }); };
   CHECK(hy([](PsoLmParams& p) { p.polish_every = 0; }) == "PsoLmParams::polish_every");
   CHECK(hy([](PsoLmParams& p) { p.pso.inertia = -1; }) == "PsoParams::inertia");
@@ -162,4 +166,82 @@ TEST_CASE("lm and pso_lm evaluations equal a hand count", "[solver][lm][pso_lm]"
   const SolveResult capped = LmSolver(one_step).solve(plain, o);
   CHECK(capped.evaluations == 1 + jac);
   CHECK(capped.status == SolveStatus::BudgetExhausted);
+}
+
+// ------------------------------------------------------- runs that will not converge end early
+
+namespace {
+LmParams rulesOff() {
+  LmParams p;
+  p.stall_iterations = 0;
+  p.gradient_tolerance = 0.0;
+  return p;
+}
+}  // namespace
+
+// A target 2 m straight above the base, from a nearly straight start: the run creeps towards the
+// straight robot, the point of best approach, where the residual (along z) is orthogonal to every
+// Jacobian column (a stationary point with r != 0). Without the tests it spends all its
+// max_iterations creeping; the gradient test ends it once the cosines are below 3e-3, within a
+// micrometre of the same error.
+TEST_CASE("the gradient test ends a run near a stationary point", "[solver][lm]") {
+  const IkProblem problem(dcmSCdcr(), Eigen::Vector3d(0, 0, 2000));
+  SolveOptions o;
+  o.iterations = 1;
+  o.initial_guess = Eigen::VectorXd::Constant(4, 0.01);
+  const LmParams off = rulesOff();
+  LmParams gradient = off;
+  gradient.gradient_tolerance = 3e-3;
+  const SolveResult full = LmSolver(off).solve(problem, o);
+  const SolveResult early = LmSolver(gradient).solve(problem, o);
+  const int jac = 1 + problem.robot().numVariables();
+  CHECK(full.evaluations == 1 + (off.max_iterations + 1) * jac);
+  CHECK(early.evaluations < full.evaluations / 2);
+  CHECK(full.error_mm == Approx(2000.0 - 4 * 90.0).epsilon(1e-6));  // straight up: 2000 mm - reach
+  CHECK(early.error_mm == Approx(full.error_mm).epsilon(1e-6));
+}
+
+// The stall test by a hand count: stall_iterations = 1 with stall_decrease just below 1 ends a
+// run at iteration 2 (the first checked) unless the objective fell a million-fold in one step:
+// the start's Jacobian and two trials.
+TEST_CASE("the stall test ends a run whose objective stopped falling", "[solver][lm]") {
+  const IkProblem problem(dcmSCdcr(), kPaperTarget);
+  SolveOptions o;
+  o.iterations = 1;
+  o.seed = 5;
+  o.tolerance_mm = 1e-12;
+  LmParams stall = rulesOff();
+  stall.stall_iterations = 1;
+  stall.stall_decrease = 1.0 - 1e-6;
+  const int jac = 1 + problem.robot().numVariables();
+  CHECK(LmSolver(stall).solve(problem, o).evaluations == 1 + 3 * jac);
+  CHECK(LmSolver(rulesOff()).solve(problem, o).evaluations > 1 + 3 * jac);
+}
+
+// Neither test ends a converging run: one local run from each of 300 random starts towards
+// reachable targets converges as often with the tests as without (within one run in a hundred),
+// and every goal still converges with restarts.
+TEST_CASE("the tests keep converging runs", "[solver][lm]") {
+  const Robot robot = dcmSCdcr();
+  Rng rng(99);
+  const LmSolver with, without(rulesOff());
+  int ok_with = 0, ok_without = 0, ok_restarts = 0;
+  const int n = 300;
+  for (int i = 0; i < n; ++i) {
+    Eigen::VectorXd q(4);
+    for (int j = 0; j < 4; ++j) q[j] = rng.uniform(robot.lowerBounds()[j], robot.upperBounds()[j]);
+    const IkProblem problem(robot, tipPosition(robot, q));
+    SolveOptions o;
+    o.seed = static_cast<std::uint64_t>(i);
+    o.tolerance_mm = 1e-6;
+    o.stop_at_tolerance = true;
+    o.iterations = 1;
+    ok_with += with.solve(problem, o).converged();
+    ok_without += without.solve(problem, o).converged();
+    o.iterations = 100;
+    ok_restarts += with.solve(problem, o).converged();
+  }
+  CHECK(ok_with >= ok_without - n / 100);
+  CHECK(ok_without > n / 2);
+  CHECK(ok_restarts == n);
 }

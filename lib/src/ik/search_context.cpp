@@ -167,7 +167,10 @@ bool SearchContext::residualsAndJacobian(const Eigen::VectorXd& q, Eigen::Vector
     }
   };
   if (g == 3) {
-    positionJacobian(problem_.robot(), q, jpos_);
+    frame.setIdentity();  // a position goal's residuals read the tip alone (tipPosition's)
+    Eigen::Vector3d tip;
+    positionJacobian(problem_.robot(), q, jpos_, &tip);
+    frame.translation() = tip;
   } else {
     tipJacobian(problem_.robot(), q, jtip_, &frame);
   }
@@ -178,11 +181,8 @@ bool SearchContext::residualsAndJacobian(const Eigen::VectorXd& q, Eigen::Vector
   } else if (m == g) {
     for (int j = 0; j < n; ++j) goalColumn(j);
   }
-  // An angle goal's residuals from the frame tipJacobian returned (tipPose's).
-  if (g == 3)
-    problem_.residuals(q, ws_);
-  else
-    problem_.residualsAt(q, frame, ws_);
+  // The residuals from the tip the Jacobian returned (tipPosition's, or tipPose's frame).
+  problem_.residualsAt(q, frame, ws_);
   r = ws_.residuals;
   evaluations_ += 1 + n;
   bool complete = true;

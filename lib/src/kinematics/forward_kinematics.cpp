@@ -617,24 +617,24 @@ void positionJacobianColumns(const Robot& robot, const Eigen::VectorXd& q, const
   Eigen::Vector3d o = robot.base().translation();
   for (int k = 0; k < robot.numSections(); ++k) {
     const SectionState st = sectionState(robot, q, k);
-    const detail::ArcShape a = detail::arcShape(st.theta);
-    const double l = st.length;
-    const Eigen::Vector3d p_local(l * a.g * st.cp, l * a.g * st.sp, l * a.h);
-    const Eigen::Matrix3d rk = arcRotation(a.c, a.s, st.cp, st.sp, robot.rotation());
-    const Eigen::Matrix3d r_next = r * rk;
-    const Eigen::Vector3d o_next = o + r * p_local;
+    // The shape values as tipJacobian's (arcValues: no libm call in range).
+    const double l = st.length, t = st.theta;
+    double c, sn, lg, lh, dg, dh;
+    arcValues(l, t, c, sn, lg, lh);
+    const double g = lg / l, h = lh / l;
+    detail::arcDerivatives(t, sn, c, g, h, dg, dh);
+    const Eigen::Matrix3d r_next = r * arcRotation(c, sn, st.cp, st.sp, robot.rotation());
+    const Eigen::Vector3d o_next = o + r * Eigen::Vector3d(lg * st.cp, lg * st.sp, lh);
     const Eigen::Vector3d arm = tip - o_next;
-    const Eigen::Vector3d dp_dtheta(l * a.dg * st.cp, l * a.dg * st.sp, l * a.dh);
     const Eigen::Vector3d axis = r * Eigen::Vector3d(paper ? st.sp : -st.sp, st.cp, 0.0);
     const int ti = robot.thetaIndex(k);
-    lin.col(ti) = r * dp_dtheta + axis.cross(arm);
+    lin.col(ti) = r * Eigen::Vector3d(l * dg * st.cp, l * dg * st.sp, l * dh) + axis.cross(arm);
     if (const int i = robot.phiIndex(k); i >= 0) {
-      const Eigen::Vector3d dp_dphi(-l * a.g * st.sp, l * a.g * st.cp, 0.0);
       const Eigen::Vector3d dz = paper ? Eigen::Vector3d(r_next.col(2) - r.col(2)) : Eigen::Vector3d(r.col(2) - r_next.col(2));
-      lin.col(i) = r * dp_dphi + dz.cross(arm);
+      lin.col(i) = r * Eigen::Vector3d(-lg * st.sp, lg * st.cp, 0.0) + dz.cross(arm);
     }
     if (const int i = robot.lengthIndex(k); i >= 0) {
-      lin.col(i) = r * Eigen::Vector3d(a.g * st.cp, a.g * st.sp, a.h);  // p_k / l
+      lin.col(i) = r * Eigen::Vector3d(g * st.cp, g * st.sp, h);  // p_k / l
     }
     r = r_next;
     o = o_next;

@@ -114,7 +114,8 @@ class IkProblem {
   // The stacked residual vector r(q) (position, angle, terms) into ws.residuals; returns the tip.
   Eigen::Vector3d residuals(const Eigen::VectorXd& q, Workspace& ws) const;
   // residuals() from q's tip frame when the caller has it already (e.g. from tipJacobian): the
-  // same values as residuals(q, ws) for tip_frame = tipPose(robot(), q).
+  // same values as residuals(q, ws) for tip_frame = tipPose(robot(), q). A position goal reads
+  // the translation alone: the same values for a translation equal to tipPosition(robot(), q).
   void residualsAt(const Eigen::VectorXd& q, const Eigen::Isometry3d& tip_frame, Workspace& ws) const;
   Evaluation evaluate(const Eigen::VectorXd& q, Workspace& ws) const;
 

@@ -54,7 +54,8 @@ bool denseSolve(const SearchContext& s) {
 LevenbergMarquardt::LevenbergMarquardt(SearchContext& s, const LmParams& params)
     : s_(s), p_(params), small_(s.dim() <= kernels::kMaxSmall), dense_(denseSolve(s)), g_(s.dim()), step_(s.dim()), q_trial_(s.dim()),
       h_(dense_ ? s.dim() : 0, dense_ ? s.dim() : 0), ldlt_(dense_ ? s.dim() : 0),
-      frozen_(static_cast<std::size_t>(s.dim())), damping_(Eigen::VectorXd::Ones(s.dim())),
+      frozen_(static_cast<std::size_t>(s.dim())),
+      history_(static_cast<std::size_t>(params.max_iterations)), damping_(Eigen::VectorXd::Ones(s.dim())),
       periodic_(static_cast<std::size_t>(s.dim()), 0) {
   const Robot& robot = s.problem().robot();
   for (int k = 0; k < robot.numSections(); ++k) {
@@ -63,6 +64,18 @@ LevenbergMarquardt::LevenbergMarquardt(SearchContext& s, const LmParams& params)
     if (section.phi_free && section.phi_max - section.phi_min >= 2.0 * kPi)
       periodic_[static_cast<std::size_t>(robot.phiIndex(k))] = 1;
   }
+}
+
+bool LevenbergMarquardt::stationary(double cost) const {
+  // The scaled gradient test of MINPACK's lmder (More, Garbow & Hillstrom 1980): the cosine of
+  // the angle between r and each free column J_j, |J_j^T r| / (|J_j| |r|), with J_j^T r = g_j.
+  const double r_norm = std::sqrt(2.0 * cost);
+  for (int j = 0; j < s_.dim(); ++j) {
+    if (frozen_[j]) continue;
+    const double column = std::sqrt(small_ ? small_eq_.diagonal(j) : jac_.col(j).squaredNorm());
+    if (std::abs(g_[j]) > p_.gradient_tolerance * column * r_norm) return false;
+  }
+  return true;
 }
 
 bool LevenbergMarquardt::solveCg(double lambda) {
@@ -102,7 +115,11 @@ double LevenbergMarquardt::run(Eigen::VectorXd& q) {
   double cost = 0.5 * r_.squaredNorm();
   double lambda = -1.0;
   const bool stop_at_tolerance = s_.options().stop_at_tolerance;
+  const int stall = p_.stall_iterations;
   for (int it = 0; it < p_.max_iterations && !(stop_at_tolerance && s_.converged()); ++it) {
+    history_[it] = cost;
+    // A run that has stopped making progress is not worth its remaining iterations.
+    if (stall > 0 && it >= 2 * stall && cost > (1.0 - p_.stall_decrease) * history_[it - stall]) break;
     // Gauss-Newton model: minimise |r + J d|^2 + lambda d^T D d.
     if (small_)
       small_eq_.form(jac_, r_, g_);
@@ -111,6 +128,7 @@ double LevenbergMarquardt::run(Eigen::VectorXd& q) {
     // Variables on a bound whose descent direction points outwards are frozen for this step.
     for (int j = 0; j < n; ++j)
       frozen_[j] = !periodic_[j] && ((q[j] <= lo[j] && g_[j] > 0.0) || (q[j] >= hi[j] && g_[j] < 0.0));
+    if (p_.gradient_tolerance > 0.0 && (it < 2 || cost > 0.5 * history_[it - 2]) && stationary(cost)) break;
     if (small_) {
       if (lambda < 0.0) lambda = p_.initial_damping * std::max(small_eq_.maxDiagonal(), 1e-12);
       if (!small_eq_.solve(lambda, damping_, frozen_, g_, step_)) {

@@ -26,6 +26,8 @@ class LevenbergMarquardt {
   // The step of the damped system by conjugate gradients into step_; false when a stop
   // condition ended it.
   bool solveCg(double lambda);
+  // True at a stationary point by MINPACK's gradient test (LmParams::gradient_tolerance).
+  bool stationary(double cost) const;
 
   SearchContext& s_;
   const LmParams& p_;
@@ -37,6 +39,7 @@ class LevenbergMarquardt {
   kernels::SmallNormalEquations small_eq_;
   Eigen::VectorXd res_, dir_, jd_, ad_;  // conjugate gradients
   std::vector<char> frozen_;
+  std::vector<double> history_;  // the objective at the start of each iteration of a run
   // The damping's diagonal D in (J^T J + lambda D): 1 for angles, 1 / l^2 for the length of a
   // section of home length l, so that extending by one section length is damped like bending by
   // one radian (both move the tip by about l). Without length variables D = I (Levenberg).

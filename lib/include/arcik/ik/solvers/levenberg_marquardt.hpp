@@ -18,6 +18,14 @@ struct LmParams {
   double initial_damping = 1e-3;   // lambda_0 as a fraction of max diag(J^T J) (Marquardt 1963)
   double min_step = 1e-13;         // rad: a run ends when the projected step is shorter
   double max_damping = 1e10;       // a run ends when lambda grows past this (no descent found)
+  // A run that will not converge ends early, so that its budget goes to a fresh start:
+  int stall_iterations = 8;        // ... when its objective fell by less than stall_decrease
+  double stall_decrease = 0.1;     //     (a fraction) over the last stall_iterations, checked
+                                   //     from 2 stall_iterations on (0: off)
+  double gradient_tolerance = 3e-3;  // ... when the residual is this nearly orthogonal to every
+                                   // free Jacobian column (MINPACK's gtol: |J_j^T r| <= gtol
+                                   // |J_j| |r|) and the objective fell by less than half over
+                                   // the last two iterations (0: off)
 
   void validate() const;
 };

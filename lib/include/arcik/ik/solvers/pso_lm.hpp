@@ -1,8 +1,8 @@
 #pragma once
 // The default solver: a PSO swarm explores, Levenberg-Marquardt polishes (a memetic hybrid).
 // After initialisation and then every `polish_every` swarm iterations, LM refines the swarm's
-// best (or, when that has not moved since the last polish, the personal best of a random
-// particle: a restart from another basin); the polished point is handed back to the swarm.
+// best (or, when that has not moved since the last polish, a uniform random point: a restart
+// from another basin); the polished point is handed back to the swarm.
 // Spends the whole budget; with SolveOptions::stop_at_tolerance it stops at the first
 // evaluation within tolerance.
 
@@ -15,7 +15,7 @@ namespace arcik {
 struct PsoLmParams {
   PsoParams pso;           // the global stage (pso.hpp)
   LmParams lm;             // the local stage (levenberg_marquardt.hpp)
-  int polish_every = 2;    // swarm iterations between two polishes (>= 1)
+  int polish_every = 1;    // swarm iterations between two polishes (>= 1)
 
   void validate() const;
 };
