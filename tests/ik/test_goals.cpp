@@ -220,6 +220,43 @@ TEST_CASE("goals: the analytic goal Jacobian equals finite differences", "[solve
   }
 }
 
+// The compact pair for Gauss-Newton methods: the same normal equations as the full J and r
+// (rounding apart), 6 goal rows for a pose goal, J and r themselves for the other goals.
+TEST_CASE("goals: the compact Jacobian gives the full normal equations", "[solver][goals]") {
+  for (const Robot& robot : {freePhiPaper(), extensible3()}) {
+    Rng rng(23);
+    for (int i = 0; i < 20; ++i) {
+      const Eigen::VectorXd qg = randomConfiguration(robot, rng), q = randomConfiguration(robot, rng);
+      for (GoalType type : {GoalType::position, GoalType::direction, GoalType::pose}) {
+        for (int with_term = 0; with_term < 2; ++with_term) {
+          IkProblem p(robot, goalOf(robot, qg, type));
+          if (with_term) p.addTerm(std::make_shared<Pull>());
+          SolveOptions o;
+          SearchContext full(p, o), compact(p, o);
+          Eigen::VectorXd r, r2, rc;
+          Eigen::MatrixXd jac, jc;
+          REQUIRE(full.residualsAndJacobian(q, r, jac));
+          REQUIRE(compact.residualsAndJacobian(q, r2, jc, &rc));
+          INFO(robot.name() << " " << toString(type) << " term " << with_term);
+          CHECK(r2 == r);  // the residuals themselves are not compacted
+          const int rows = p.numResiduals() - (type == GoalType::pose ? 6 : 0);
+          REQUIRE(jc.rows() == rows);
+          REQUIRE(rc.size() == rows);
+          if (type != GoalType::pose) {
+            CHECK(jc == jac);
+            CHECK(rc == r);
+            continue;
+          }
+          const Eigen::MatrixXd h = jac.transpose() * jac, hc = jc.transpose() * jc;
+          const Eigen::VectorXd g = jac.transpose() * r, gc = jc.transpose() * rc;
+          CHECK((hc - h).cwiseAbs().maxCoeff() <= 1e-10 * h.cwiseAbs().maxCoeff());
+          CHECK((gc - g).cwiseAbs().maxCoeff() <= 1e-10 * std::max(1.0, g.cwiseAbs().maxCoeff()));
+        }
+      }
+    }
+  }
+}
+
 TEST_CASE("goals: batched objectives equal the single objective for angle goals", "[solver][goals][batch]") {
   const Robot robot = extensible3();
   Rng rng(8);

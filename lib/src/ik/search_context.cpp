@@ -135,7 +135,8 @@ void SearchContext::evaluateBatch(const Eigen::Ref<const Eigen::MatrixXd>& x, Ei
   }
 }
 
-bool SearchContext::residualsAndJacobian(const Eigen::VectorXd& q, Eigen::VectorXd& r, Eigen::MatrixXd& jac) {
+bool SearchContext::residualsAndJacobian(const Eigen::VectorXd& q, Eigen::VectorXd& r, Eigen::MatrixXd& jac,
+                                         Eigen::VectorXd* compact) {
   if (!budgetLeft()) return false;
   const int m = problem_.numResiduals(), n = dim();
   // r(q) with its analytic position Jacobian costs what r(q) and a forward-difference Jacobian
@@ -144,11 +145,14 @@ bool SearchContext::residualsAndJacobian(const Eigen::VectorXd& q, Eigen::Vector
     stop_ = Stop::Evaluations;
     return false;
   }
-  if (r.size() != m) r.resize(m);
-  if (jac.rows() != m || jac.cols() != n) jac.resize(m, n);
   const int g = problem_.goalResiduals();
   const GoalType type = problem_.goal().type;
   const double w = problem_.angleWeight();
+  // The compact rows of a pose goal: 3 + 3 instead of 3 + 9.
+  const bool reduce = compact && type == GoalType::pose;
+  const int g_rows = reduce ? 6 : g, m_rows = m - g + g_rows;
+  if (r.size() != m) r.resize(m);
+  if (jac.rows() != m_rows || jac.cols() != n) jac.resize(m_rows, n);
   // Column j of the goal's rows: -d(tip)/dq_j, then the angle residual's -w d(z_tip)/dq_j
   // (direction) or -w / sqrt(2) d(R_tip e_i)/dq_j, i = 0..2 (pose), with d(R e_i)/dq_j = w_j x R e_i.
   Eigen::Isometry3d frame;  // the tip frame of an angle goal, from tipJacobian
@@ -161,6 +165,8 @@ bool SearchContext::residualsAndJacobian(const Eigen::VectorXd& q, Eigen::Vector
     const Eigen::Vector3d omega = jtip_.col(j).tail<3>();
     if (type == GoalType::direction) {
       jac.col(j).segment<3>(3) = -w * omega.cross(frame.linear().col(2));
+    } else if (reduce) {
+      jac.col(j).segment<3>(3) = w * omega;
     } else {
       const double s = w * std::sqrt(0.5);
       for (int i = 0; i < 3; ++i) jac.col(j).segment<3>(3 + 3 * i) = -s * omega.cross(frame.linear().col(i));
@@ -203,6 +209,21 @@ bool SearchContext::residualsAndJacobian(const Eigen::VectorXd& q, Eigen::Vector
       goalColumn(j);
       jac.col(j).tail(m - g) = (ws_.residuals.tail(m - g) - r.tail(m - g)) / step;
       qh_[j] = q[j];
+    }
+  }
+  if (compact) {
+    if (reduce) {
+      // J^T r over the rotation rows is -s w_j . sum_i (c_i x r_i), s = w / sqrt(2): the row
+      // w w_j^T takes rc = -sum_i c_i x r_i / sqrt(2).
+      Eigen::VectorXd& rc = *compact;
+      if (rc.size() != m_rows) rc.resize(m_rows);
+      rc.head<3>() = r.head<3>();
+      Eigen::Vector3d v = Eigen::Vector3d::Zero();
+      for (int i = 0; i < 3; ++i) v += frame.linear().col(i).cross(r.segment<3>(3 + 3 * i));
+      rc.segment<3>(3) = -std::sqrt(0.5) * v;
+      rc.tail(m - g) = r.tail(m - g);
+    } else {
+      *compact = r;
     }
   }
   noteCandidate(q, 0.5 * r.squaredNorm(), r.head<3>().squaredNorm());

@@ -104,7 +104,14 @@ class SearchContext {
   // condition holds or the evaluation cap cannot pay for 1 + dim() more, before r(q) (touching
   // nothing), or between the columns (the Jacobian is then incomplete; r(q) was counted and tracked).
   // `r` and `jac` are resized only when their shape differs.
-  bool residualsAndJacobian(const Eigen::VectorXd& q, Eigen::VectorXd& r, Eigen::MatrixXd& jac);
+  // With `compact` (for Gauss-Newton methods, which need only J^T J and J^T r), a pose goal's
+  // nine rotation rows are replaced by three: `jac` becomes Jc with the rows w Omega (Omega's
+  // columns the tip's angular velocities w_j) and *compact the matching rc, so that
+  // Jc^T Jc = J^T J and Jc^T rc = J^T r exactly in exact arithmetic (sum_i (w_j x c)(w_k x c)
+  // over the frame's columns c is 2 w_j . w_k); `r` stays the full r(q). Other goals: Jc = J,
+  // rc = r. The same counts.
+  bool residualsAndJacobian(const Eigen::VectorXd& q, Eigen::VectorXd& r, Eigen::MatrixXd& jac,
+                            Eigen::VectorXd* compact = nullptr);
 
   // Reads the stop flag and the clock now, for long computations between evaluations (LM's
   // linear algebra on large robots). Returns whether the search may go on.

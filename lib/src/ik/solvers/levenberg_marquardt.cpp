@@ -111,7 +111,7 @@ double LevenbergMarquardt::run(Eigen::VectorXd& q) {
   const int n = s_.dim();
   const auto& lo = s_.lower();
   const auto& hi = s_.upper();
-  if (!s_.residualsAndJacobian(q, r_, jac_)) return std::numeric_limits<double>::infinity();
+  if (!s_.residualsAndJacobian(q, r_, jac_, &rc_)) return std::numeric_limits<double>::infinity();
   double cost = 0.5 * r_.squaredNorm();
   double lambda = -1.0;
   const bool stop_at_tolerance = s_.options().stop_at_tolerance;
@@ -121,10 +121,11 @@ double LevenbergMarquardt::run(Eigen::VectorXd& q) {
     // A run that has stopped making progress is not worth its remaining iterations.
     if (stall > 0 && it >= 2 * stall && cost > (1.0 - p_.stall_decrease) * history_[it - stall]) break;
     // Gauss-Newton model: minimise |r + J d|^2 + lambda d^T D d.
+    // jac_ and rc_ are the compact pair (SearchContext): the same J^T J and J^T r.
     if (small_)
-      small_eq_.form(jac_, r_, g_);
+      small_eq_.form(jac_, rc_, g_);
     else
-      g_.noalias() = jac_.transpose() * r_;
+      g_.noalias() = jac_.transpose() * rc_;
     // Variables on a bound whose descent direction points outwards are frozen for this step.
     for (int j = 0; j < n; ++j)
       frozen_[j] = !periodic_[j] && ((q[j] <= lo[j] && g_[j] > 0.0) || (q[j] >= hi[j] && g_[j] < 0.0));
@@ -171,11 +172,12 @@ double LevenbergMarquardt::run(Eigen::VectorXd& q) {
       q_trial_[j] = x;
     }
     if (std::sqrt(moved) <= p_.min_step || !q_trial_.allFinite()) break;
-    if (!s_.residualsAndJacobian(q_trial_, r_trial_, jac_trial_)) break;
+    if (!s_.residualsAndJacobian(q_trial_, r_trial_, jac_trial_, &rc_trial_)) break;
     const double trial_cost = 0.5 * r_trial_.squaredNorm();
     if (trial_cost < cost) {
       q.swap(q_trial_);
       r_.swap(r_trial_);
+      rc_.swap(rc_trial_);
       jac_.swap(jac_trial_);
       cost = trial_cost;
       lambda = std::max(lambda / 3.0, 1e-15);

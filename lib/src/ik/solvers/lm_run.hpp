@@ -34,6 +34,7 @@ class LevenbergMarquardt {
   bool small_;  // few variables: kernels::SmallNormalEquations
   bool dense_;  // normal equations formed and factorised by Eigen (up to medium size)
   Eigen::VectorXd r_, r_trial_, g_, step_, q_trial_;
+  Eigen::VectorXd rc_, rc_trial_;  // the compact residuals matching jac_ (residualsAndJacobian)
   Eigen::MatrixXd jac_, jac_trial_, h_;
   Eigen::LDLT<Eigen::MatrixXd> ldlt_;
   kernels::SmallNormalEquations small_eq_;
