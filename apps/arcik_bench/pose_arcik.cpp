@@ -29,8 +29,8 @@ void requireSameWeight(const IkProblem& problem) {
 }  // namespace
 
 PoseMethod arcikPoseMethod(const std::string& solver, std::shared_ptr<const Robot> robot,
-                           const std::vector<TipGoal>& goals, std::uint64_t seed) {
-  std::shared_ptr<const Solver> s = makeSolver(solver);
+                           const std::vector<TipGoal>& goals, std::uint64_t seed, const ParamMap& params) {
+  std::shared_ptr<const Solver> s = makeSolver(solver, params);
   auto problem = std::make_shared<IkProblem>(robot, goals.at(0));
   requireSameWeight(*problem);
   return [s, problem, goals = &goals, seed, o = poseOptions()](std::size_t i, double& work) mutable {

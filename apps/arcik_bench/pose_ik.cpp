@@ -1,6 +1,7 @@
-// (7) Pose IK: 10,000 random reachable 6-DoF goals (the DCM-S-CDCR with free bending planes,
-// 8 variables) and 10,000 5-DoF goals (a CIDGIKc-like robot: 3 extensible sections, 9 variables),
-// success within 1e-6 mm and 1e-6 rad; arcik's solvers pso_lm and lm beside
+// (7) Goals of 3, 5 and 6 DoF: 10,000 random reachable position goals (the DCM-S-CDCR, 4
+// variables), 6-DoF goals (the DCM-S-CDCR with free bending planes, 8 variables) and 5-DoF goals
+// (a CIDGIKc-like robot: 3 extensible sections, 9 variables), success within 1e-6 mm and 1e-6
+// rad; arcik's solvers pso_lm and lm beside
 // NLopt's LD_LBFGS and Ceres' trust region, both multi-start, on the same goals in the same run.
 #include <algorithm>
 #include <cmath>
@@ -47,8 +48,9 @@ std::vector<TipGoal> randomPoseGoals(const Robot& robot, GoalType type, int n, s
   for (int i = 0; i < n; ++i) {
     for (int j = 0; j < q.size(); ++j) q[j] = rng.uniform(robot.lowerBounds()[j], robot.upperBounds()[j]);
     const Eigen::Isometry3d tip = tipPose(robot, q);
-    goals.push_back(type == GoalType::pose ? TipGoal::atPose(tip)
-                                           : TipGoal::withDirection(tip.translation(), tip.linear().col(2)));
+    goals.push_back(type == GoalType::pose        ? TipGoal::atPose(tip)
+                    : type == GoalType::direction ? TipGoal::withDirection(tip.translation(), tip.linear().col(2))
+                                                  : TipGoal::atPosition(tip.translation()));
   }
   return goals;
 }
@@ -165,6 +167,22 @@ std::string poseTable(const std::vector<MethodRuns>& runs, std::size_t reference
   return t.markdown();
 }
 
+namespace {
+// The k-quantiles (i + 1/2) / k, i = 0..k-1, and the maximum last (k + 1 values): enough for a
+// distribution figure (scripts/plot_tails.py) without every sample.
+std::vector<double> quantiles(std::vector<double> v, int k) {
+  std::sort(v.begin(), v.end());
+  std::vector<double> out;
+  if (v.empty()) return out;
+  for (int i = 0; i < k; ++i) {
+    const auto at = static_cast<std::size_t>((i + 0.5) / k * static_cast<double>(v.size()));
+    out.push_back(v[std::min(at, v.size() - 1)]);
+  }
+  out.push_back(v.back());
+  return out;
+}
+}  // namespace
+
 nlohmann::json poseRecord(const std::vector<MethodRuns>& runs) {
   nlohmann::json out = nlohmann::json::array();
   for (const auto& r : runs)
@@ -174,7 +192,8 @@ nlohmann::json poseRecord(const std::vector<MethodRuns>& runs) {
                    {"median_time_ns", median(r.times_ns)},
                    {"p99_time_ns", percentile(r.times_ns, 99)},
                    {"max_time_ns", percentile(r.times_ns, 100)},
-                   {"median_work", median(r.work)}});
+                   {"median_work", median(r.work)},
+                   {"quantiles_ns", quantiles(r.times_ns, 1000)}});
   return out;
 }
 
@@ -233,6 +252,11 @@ void runPoseSet(Context& ctx, const PoseSet& set) {
   std::vector<std::pair<std::string, PoseMethod>> methods;
   methods.emplace_back("arcik pso_lm", arcikPoseMethod("pso_lm", set.robot, goals, ctx.seed));
   methods.emplace_back("arcik lm", arcikPoseMethod("lm", set.robot, goals, ctx.seed));
+  // pso_lm as it was before its local runs ended early (docs/solvers.md, "Runs that will not
+  // converge end early"): the tests off, a polish every second swarm iteration.
+  methods.emplace_back("arcik pso_lm, previous defaults",
+                       arcikPoseMethod("pso_lm", set.robot, goals, ctx.seed,
+                                       {{"lm.stall_iterations", 0}, {"lm.gradient_tolerance", 0.0}, {"polish_every", 2}}));
   // Both peers draw the same starts (seeds batchSeed(seed + 1, i)).
   std::size_t reference = 0;
 #ifdef ARCIK_BENCH_HAVE_NLOPT
@@ -262,18 +286,23 @@ void runPoseSet(Context& ctx, const PoseSet& set) {
   ctx.target(what + ">= 99.9% within 1e-6 mm and 1e-6 rad", fmt("%.2f %%", 100.0 * rate), rate >= 0.999);
   ctx.target(what + "median <= 20 us", duration(tm), tm <= 20e3);
   ctx.target(what + "p99 <= 200 us", duration(t99), t99 <= 200e3);
+  const double t_max = percentile(a.times_ns, 100);
+  ctx.target(what + "max <= 1 ms", duration(t_max), t_max <= 1e6);
   if (reference != 0) {
     const MethodRuns& nl = runs[reference];
     const double m_ratio = median(nl.times_ns) / tm, p_ratio = percentile(nl.times_ns, 99) / t99;
     ctx.target(what + "faster than NLopt LD_LBFGS multi-start at median and p99",
                fmt("%.1fx", m_ratio) + " (median), " + fmt("%.1fx", p_ratio) + " (p99)", m_ratio > 1.0 && p_ratio > 1.0);
+    ctx.target(what + "median <= 0.33x and p99 <= 0.5x NLopt LD_LBFGS's",
+               fmt("%.3f", 1.0 / m_ratio) + " (median), " + fmt("%.3f", 1.0 / p_ratio) + " (p99)",
+               1.0 / m_ratio <= 0.33 && 1.0 / p_ratio <= 0.5);
   }
 }
 
 }  // namespace
 
 void runPoseIk(Context& ctx) {
-  emit("## 7. Pose IK (5- and 6-DoF)\n\n");
+  emit("## 7. Goals of 3, 5 and 6 DoF (position, direction, pose)\n\n");
   std::string versions;
 #ifdef ARCIK_BENCH_HAVE_NLOPT
   versions += "NLopt " + nloptVersion() + "; ";
@@ -292,6 +321,11 @@ void runPoseIk(Context& ctx) {
        std::to_string(kCeresIterations) + " iterations per start. Methods interleaved goal by goal; each "
        "query timed on its own, failures included (their whole budget). " + versions +
        "ratios are time / the reference method's time in this run.\n\n");
+  runPoseSet(ctx, {"Position goals, DCM-S-CDCR",
+                   "The DCM-S-CDCR (the paper's robot: 4 sections of 90 mm, planes 0, pi/2, 0, pi/2, theta in "
+                   "[-2 pi/3, 2 pi/3], 4 variables); the goal is the tip position.",
+                   std::make_shared<const Robot>(dcmSCdcr()), GoalType::position, batchSeed(ctx.seed, 3), "pose_position",
+                   "position goals"});
   runPoseSet(ctx, {"6-DoF goals, DCM-S-CDCR with free bending planes",
                    "The DCM-S-CDCR's 4 sections of 90 mm, theta in [-2 pi/3, 2 pi/3], every phi free in [-pi, pi] "
                    "(8 variables).",

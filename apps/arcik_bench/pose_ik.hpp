@@ -12,6 +12,7 @@
 
 #include "arcik/collision/collision_world.hpp"
 #include "arcik/cost/tip_goal.hpp"
+#include "arcik/ik/params.hpp"
 #include "arcik/kinematics/forward_kinematics.hpp"
 #include "arcik/model/robot.hpp"
 #include "harness.hpp"
@@ -96,7 +97,7 @@ nlohmann::json poseRecord(const std::vector<MethodRuns>& runs);
 // name) with stop_at_tolerance, tolerances kPoseToleranceMm / kPoseToleranceRad, seeds
 // batchSeed(seed, i), on the goals.
 PoseMethod arcikPoseMethod(const std::string& solver, std::shared_ptr<const Robot> robot,
-                           const std::vector<TipGoal>& goals, std::uint64_t seed);
+                           const std::vector<TipGoal>& goals, std::uint64_t seed, const ParamMap& params = {});
 // solveCollisionAware with pso_lm and the penalty, the same options, among `obstacles`
 // (spheres); success = Success (collision-free and converged) and meetsGoal.
 PoseMethod arcikCollisionAwareMethod(std::shared_ptr<const Robot> robot, std::shared_ptr<const CollisionChecker> checker,
