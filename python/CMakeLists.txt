@@ -37,13 +37,13 @@ endif()
 message(STATUS "arcik: Python module for ${Python_EXECUTABLE} (pybind11 ${pybind11_VERSION})")
 
 set(ARCIK_PYTHON_PACKAGE_DIR ${CMAKE_CURRENT_BINARY_DIR}/arcik)
-pybind11_add_module(_arcik src/module.cpp src/common.cpp src/model.cpp src/ik.cpp src/collision.cpp src/scene.cpp src/bench.cpp)
-target_link_libraries(_arcik PRIVATE arcik::arcik arcik_scene_report arcik_build_flags)
+pybind11_add_module(_arcik src/module.cpp src/common.cpp src/model.cpp src/ik.cpp src/collision.cpp src/scene.cpp src/bench.cpp src/viewer.cpp)
+target_link_libraries(_arcik PRIVATE arcik::arcik arcik_scene_report arcik_viewer arcik_build_flags)
 target_include_directories(_arcik PRIVATE ${PROJECT_SOURCE_DIR}/apps)
 target_compile_options(_arcik PRIVATE -Wall -Wextra)
 set_target_properties(_arcik PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${ARCIK_PYTHON_PACKAGE_DIR})
 # The program libraries it links are static: position-independent for a shared module.
-set_target_properties(arcik_scene_report arcik_app_support arcik_analysis PROPERTIES POSITION_INDEPENDENT_CODE ON)
+set_target_properties(arcik_scene_report arcik_viewer arcik_app_support arcik_analysis PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 # The package's Python files, linked into the build tree's package folder.
 file(GLOB ARCIK_PYTHON_FILES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/arcik/*.py ${CMAKE_CURRENT_SOURCE_DIR}/arcik/*.pyi

@@ -313,13 +313,25 @@ nlohmann::json pageData(nlohmann::json result, const Scene& scene, const SceneSe
   return result;
 }
 
-std::string pageHtml(const nlohmann::json& data, const ThreeJs& three, const std::string& title) {
+const PageKind& scenePage() {
+  static const PageKind kind{kScenePanelHtml, "", kPageJs};
+  return kind;
+}
+
+const PageKind& mapPage() {
+  static const PageKind kind{kMapPanelHtml, kMapPageCss, kMapPageJs};
+  return kind;
+}
+
+std::string pageHtml(const nlohmann::json& data, const ThreeJs& three, const std::string& title, const PageKind& kind) {
   std::string page = kPageHtml;
+  fill(page, "@@PANEL@@", kind.panel);
   page = replaceAll(page, "@@TITLE@@", htmlEscape(title));
-  fill(page, "/*@@CSS@@*/", kPageCss);
+  fill(page, "/*@@CSS@@*/", std::string(kPageCss) + kind.css);
   fill(page, "/*@@THREE@@*/", scriptText(three.core));
   fill(page, "/*@@ORBIT@@*/", scriptText(three.orbit_controls));
-  fill(page, "/*@@VIEWER@@*/", scriptText(kPageJs));
+  fill(page, "/*@@COMMON@@*/", scriptText(kViewCommonJs));
+  fill(page, "/*@@VIEWER@@*/", scriptText(kind.script));
   fill(page, "@@DATA@@", jsonScriptText(app::jsonText(data, -1)));
   return page;
 }

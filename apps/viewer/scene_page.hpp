@@ -49,8 +49,19 @@ TriangleMesh decimateMesh(const TriangleMesh& mesh, std::size_t max_triangles);
 nlohmann::json pageData(nlohmann::json result, const Scene& scene, const SceneSetup& setup,
                         const PageOptions& options = {});
 
+// What tells one kind of page from another in the common template (page_assets.hpp): the
+// panel's HTML, style added to the common one, and the page's script (after arcikView's).
+struct PageKind {
+  const char* panel;
+  const char* css;
+  const char* script;
+};
+const PageKind& scenePage();  // a plan_scene result (page.js)
+const PageKind& mapPage();    // a workspace map (map_page.js, docs/workspace.md)
+
 // The whole HTML text for `data` (pageData), three.js inlined.
-std::string pageHtml(const nlohmann::json& data, const ThreeJs& three, const std::string& title);
+std::string pageHtml(const nlohmann::json& data, const ThreeJs& three, const std::string& title,
+                     const PageKind& kind = scenePage());
 
 // Reads the result JSON at `result_json` (as the program wrote it), builds the page and writes
 // it to `html` atomically (complete or not at all). `three`: readThreeJs(), read by the program

@@ -421,6 +421,13 @@ class WorkspaceMap:
         _atomic_figure(fig, path)
         plt.close(fig)
 
+    def save_html(self, path, title=None, max_points=None, source=None, threshold=0.5):
+        """The interactive page of the map (arcik.workspace_page.save_html: docs/workspace.md
+        "The interactive page"), written completely or not at all."""
+        from arcik import workspace_page
+        workspace_page.save_html(self, path, title=title, source=source, threshold=threshold,
+                                 max_points=workspace_page.MAX_POINTS if max_points is None else max_points)
+
     def _title(self):
         what = "dexterity" if hasattr(self, "fraction") else "reachability"
         kind = "collision-free " if self.in_scene else ""

@@ -70,5 +70,6 @@ void bindIk(py::module_& m);
 void bindCollision(py::module_& m);
 void bindScene(py::module_& m);
 void bindBench(py::module_& m);
+void bindViewer(py::module_& m);
 
 }  // namespace arcik::python

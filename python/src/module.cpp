@@ -86,4 +86,5 @@ PYBIND11_MODULE(_arcik, m) {
   arcik::python::bindCollision(m);
   arcik::python::bindScene(m);
   arcik::python::bindBench(m);
+  arcik::python::bindViewer(m);
 }

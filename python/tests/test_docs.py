@@ -1,5 +1,6 @@
-"""docs/python.md's code blocks run, in order, in one namespace (so the tutorial cannot rot), and
-docs/examples/paper_experiment1.py gives paper_experiments' records bit for bit."""
+"""docs/python.md's and docs/workspace.md's code blocks run, in order, in one namespace (so the
+tutorials cannot rot), and docs/examples/paper_experiment1.py gives paper_experiments' records bit
+for bit."""
 import csv
 import os
 import re
@@ -12,19 +13,35 @@ import numpy as np
 from conftest import SOURCE_DIR, program
 
 
-def test_tutorial_code_blocks_run(tmp_path, monkeypatch):
-    text = (SOURCE_DIR / "docs" / "python.md").read_text()
+def run_code_blocks(page, substitute=lambda block: block):
+    """Runs the ```python blocks of docs/<page>, in order, in one namespace; returns their count."""
+    text = (SOURCE_DIR / "docs" / page).read_text()
     blocks = re.findall(r"^```python\n(.*?)^```", text, flags=re.S | re.M)
-    assert len(blocks) >= 5
-    monkeypatch.chdir(tmp_path)
-    monkeypatch.setenv("ARCIK_SCENES", str(SOURCE_DIR / "scenes"))
     namespace = {"__name__": "tutorial"}
     for i, block in enumerate(blocks):
         try:
-            exec(compile(block, f"docs/python.md block {i + 1}", "exec"), namespace)
+            exec(compile(substitute(block), f"docs/{page} block {i + 1}", "exec"), namespace)
         except Exception as e:  # name the block
-            raise AssertionError(f"docs/python.md block {i + 1} failed: {e!r}\n{block}") from e
+            raise AssertionError(f"docs/{page} block {i + 1} failed: {e!r}\n{block}") from e
+    return len(blocks)
+
+
+def test_tutorial_code_blocks_run(tmp_path, monkeypatch):
+    monkeypatch.chdir(tmp_path)
+    monkeypatch.setenv("ARCIK_SCENES", str(SOURCE_DIR / "scenes"))
+    assert run_code_blocks("python.md") >= 5
     assert (tmp_path / "solution.png").stat().st_size > 1000
+
+
+def test_workspace_code_blocks_run(tmp_path, monkeypatch):
+    """docs/workspace.md's blocks, with every spacing=S as spacing=6*S (the page says so)."""
+    monkeypatch.chdir(tmp_path)
+    (tmp_path / "scenes").symlink_to(SOURCE_DIR / "scenes")
+    monkeypatch.setenv("MPLBACKEND", "Agg")
+    coarser = lambda block: re.sub(r"\bspacing=(\d+(?:\.\d+)?)", r"spacing=6 * \1", block)  # noqa: E731
+    assert run_code_blocks("workspace.md", coarser) >= 2
+    for name in ("map.npz", "map.json", "slices.png", "cloud.png", "map.html", "difference.png"):
+        assert (tmp_path / name).stat().st_size > 500, name
 
 
 def test_paper_experiment1_matches_paper_experiments(tmp_path):
