@@ -167,8 +167,12 @@
   var baseGroup = arcikView.axes([base[0][3], base[1][3], base[2][3]], base, 0.12 * size, 1);
   scene.add(baseGroup);
 
+  function ordinal(k) {
+    var t = k % 100;
+    return k + (t >= 11 && t <= 13 ? 'th' : (['th', 'st', 'nd', 'rd'][k % 10] || 'th'));
+  }
   if (W.stride > 1)
-    notes.push('Drawn: ' + n + ' of the ' + W.shown_from + ' cells, every ' + W.stride + 'th cell along each axis ' +
+    notes.push('Drawn: ' + n + ' of the ' + W.shown_from + ' cells, every ' + ordinal(W.stride) + ' cell along each axis ' +
                '(the page draws at most ' + W.max_points + ' points; the .npz holds every cell).');
   if (W.partial) notes.push('Partial map (interrupted): ' + W.complete_cells + ' of ' + W.cells_total + ' cells were computed.');
   var kind = (W.in_scene ? 'collision-aware ' : '') + (W.values.fraction ? 'dexterity' : 'reachability') + ' map';

@@ -15,7 +15,7 @@ def test_cmake_install_places_an_importable_package(tmp_path):
     folder = next(l.split("=", 1)[1] for l in cache.splitlines() if l.startswith("ARCIK_PYTHON_INSTALL_DIR:"))
     site = prefix / folder
     assert sorted(p.name.split(".")[0] for p in (site / "arcik").iterdir()) == \
-        ["__init__", "_arcik", "_arcik", "py", "workspace", "workspace_cli"]
+        ["__init__", "_arcik", "_arcik", "py", "workspace", "workspace", "workspace_cli", "workspace_compare", "workspace_page"]
     launcher = prefix / "bin" / "arcik_workspace"
     assert launcher.exists() and os.access(launcher, os.X_OK)
     env = dict(os.environ, PYTHONPATH=str(site))

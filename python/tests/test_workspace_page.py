@@ -118,7 +118,8 @@ def test_large_maps_are_drawn_on_a_coarser_lattice(browser, free_map, tmp_path):
     r = load(browser, page)
     assert r["data-stride"] == str(s) and r["data-points"] == str(block["shown"])
     notes = browser.evaluate("document.getElementById('notes').textContent")
-    assert f"every {s}th cell along each axis" in notes and f"at most {cap} points" in notes
+    nth = {2: "2nd", 3: "3rd"}.get(s, f"{s}th")
+    assert f"every {nth} cell along each axis" in notes and f"at most {cap} points" in notes
     with pytest.raises(ValueError, match="max_points"):
         wp.display_stride(reach, 0)
 
