@@ -8,7 +8,7 @@ import argparse
 import math
 import os
 import sys
-from typing import Any, Dict, List, Optional, Sequence, Tuple
+from typing import Any, List, Optional, Sequence, Tuple
 
 import numpy as np
 
@@ -178,8 +178,9 @@ def main(argv: Optional[Sequence[str]] = None) -> int:
                 client = Client(cluster)
             else:
                 client = Client(args.scheduler, timeout=30)
-        if comparing:
-            c = ws.compare(design_a, design_b, client=client, **kwargs)
+        if comparing:  # as arcik.workspace.compare, but a Ctrl-C during design a stops the comparison
+            ma = ws.reachability(design_a, client=client, **kwargs)
+            mb = None if ma.partial else ws.reachability(design_b, client=client, **kwargs)
         elif args.dexterity is not None:
             m = ws.dexterity(source, directions=args.dexterity, angle_tolerance_rad=args.angle_tolerance,
                              client=client, **kwargs)
@@ -193,7 +194,7 @@ def main(argv: Optional[Sequence[str]] = None) -> int:
         if cluster is not None:
             cluster.close()
     if comparing:
-        return write_comparison(args, c, labels, stem, summary)
+        return write_comparison(args, ma, mb, labels, stem, summary)
 
     try:
         if args.out:
@@ -221,11 +222,23 @@ def main(argv: Optional[Sequence[str]] = None) -> int:
     return 130 if m.partial else 0
 
 
-def write_comparison(args: argparse.Namespace, c: Dict[str, Any], labels: List[str], stem: Optional[str],
+def write_comparison(args: argparse.Namespace, ma: Any, mb: Any, labels: List[str], stem: Optional[str],
                      summary: Optional[str]) -> int:
-    """A comparison's files (both maps, the JSON summary, the difference figure) and its line."""
+    """A comparison's files (both maps, the JSON summary, the difference figure) and its line;
+    interrupted during design a (mb None), the complete cells of a alone."""
     from arcik import workspace_compare as wc
 
+    if mb is None:
+        try:
+            if stem:
+                ma.save_npz(stem + "_a.npz")
+        except OSError as e:
+            return fail(str(e))
+        kept = f"; {stem}_a.npz holds its complete cells" if stem else ""
+        print(f"{PROG}: interrupted while mapping {labels[0]} (PARTIAL: {int(ma.complete.sum())} of {ma.grid.size} "
+              f"cells): nothing compared{kept}")
+        return 130
+    c = wc.from_maps(ma, mb)
     try:
         if stem:
             c["a"].save_npz(stem + "_a.npz")

@@ -12,6 +12,17 @@ CLASSES = ("neither", "only a", "only b", "both")
 CLASS_COLOURS = ("#ffffff", "#e8731a", "#1f5fd4", "#9a9a9a")
 
 
+def from_maps(a: Any, b: Any) -> Dict[str, Any]:
+    """What arcik.workspace.compare returns, of two reachability maps a and b on one grid."""
+    if a.grid.shape != b.grid.shape or not all(np.array_equal(u, v) for u, v in zip((a.x, a.y, a.z), (b.x, b.y, b.z))):
+        raise ValueError("the two maps are not on one grid")
+    cell = a.cell_volume_mm3
+    return {"a": a, "b": b, "a_volume_mm3": a.reachable_volume_mm3(), "b_volume_mm3": b.reachable_volume_mm3(),
+            **{name: float(np.count_nonzero(mask)) * cell for name, mask in
+               (("only_a_mm3", a.reachable & ~b.reachable), ("only_b_mm3", b.reachable & ~a.reachable),
+                ("both_mm3", a.reachable & b.reachable))}}
+
+
 def classes(c: Dict[str, Any]) -> np.ndarray:
     """Per cell of the common grid: 0 neither, 1 only a, 2 only b, 3 both."""
     a, b = c["a"].reachable, c["b"].reachable

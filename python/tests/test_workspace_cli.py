@@ -166,3 +166,28 @@ def test_a_variant_of_a_preset(tmp_path, robot):
     m = ws.load_map(tmp_path / "v.npz")
     assert m.equals(ws.reachability(variant, counts=4, population=8, iterations=10, seed=5, progress=False))
     assert m.meta["name"] == "dcm_s_cdcr bending -1.2..1.2" and (tmp_path / "v.html").stat().st_size > 100000
+
+
+def test_ctrl_c_stops_a_comparison(tmp_path):
+    proc = subprocess.Popen([sys.executable, LAUNCHER, "dcm_s_cdcr", "--counts", "40", "--compare-bending", "1.5",
+                             "--chunk-size", "64", "--threads", "1", "--no-progress", "--out", str(tmp_path / "c.npz")],
+                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, env=os.environ)
+    time.sleep(2.5)  # 64000 cells: far from done with design a
+    proc.send_signal(signal.SIGINT)
+    stdout, stderr = proc.communicate(timeout=60)
+    assert proc.returncode == 130, stderr
+    assert "interrupted while mapping dcm_s_cdcr (PARTIAL" in stdout and "nothing compared" in stdout
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["c_a.npz"]
+    m = ws.load_map(tmp_path / "c_a.npz")
+    assert m.partial and 0 < int(m.complete.sum()) < 64000
+
+
+def test_maps_on_two_grids_are_not_compared(robot):
+    from arcik import workspace_compare as wc
+
+    a = ws.reachability(robot, counts=3, population=8, iterations=5, progress=False)
+    b = ws.reachability(robot, counts=4, population=8, iterations=5, progress=False)
+    with pytest.raises(ValueError, match="not on one grid"):
+        wc.from_maps(a, b)
+    c = wc.from_maps(a, a)
+    assert c["only_a_mm3"] == c["only_b_mm3"] == 0 and c["both_mm3"] == a.reachable_volume_mm3()
