@@ -170,6 +170,11 @@ if(TARGET arcik_bench)
                      -DRESULTS=${CMAKE_BINARY_DIR}/bench_smoke/arcik_bench.json -DOUT=${CMAKE_BINARY_DIR}/bench_smoke/bench.png
                      -P ${CMAKE_CURRENT_SOURCE_DIR}/apps/check_bench_figure.cmake)
     set_tests_properties(plot_bench_figure PROPERTIES FIXTURES_REQUIRED bench_smoke LABELS bench)
+    add_test(NAME plot_tails_figure
+             COMMAND ${CMAKE_COMMAND} -DPYTHON=/usr/bin/python3 -DSCRIPT=${PROJECT_SOURCE_DIR}/scripts/plot_tails.py
+                     -DRESULTS=${CMAKE_BINARY_DIR}/bench_smoke/arcik_bench.json -DOUT=${CMAKE_BINARY_DIR}/bench_smoke/tails.png
+                     -DPROG=plot_tails -DMISSING=pose -P ${CMAKE_CURRENT_SOURCE_DIR}/apps/check_bench_figure.cmake)
+    set_tests_properties(plot_tails_figure PROPERTIES FIXTURES_REQUIRED bench_smoke LABELS bench)
   endif()
 endif()
 

@@ -1,11 +1,18 @@
-# cmake -DPYTHON=... -DSCRIPT=... -DRESULTS=... -DOUT=... -P check_bench_figure.cmake
-# Runs plot_bench.py on the benchmark's smoke JSON and checks that the figure is a PNG; then
-# checks that a JSON without the solvers section is refused with exit code 1 and one line.
+# cmake -DPYTHON=... -DSCRIPT=... -DRESULTS=... -DOUT=... [-DPROG=plot_tails -DMISSING=pose] -P check_bench_figure.cmake
+# Runs a figure script (plot_bench.py, plot_tails.py) on the benchmark's smoke JSON and checks that
+# the figure is a PNG; then checks that a JSON without the section it draws (solvers, pose) is
+# refused with exit code 1 and one line naming it.
+if(NOT DEFINED PROG)
+  set(PROG plot_bench)
+endif()
+if(NOT DEFINED MISSING)
+  set(MISSING solvers)
+endif()
 
 file(REMOVE ${OUT})
 execute_process(COMMAND ${PYTHON} ${SCRIPT} ${RESULTS} ${OUT} --quiet RESULT_VARIABLE rc ERROR_VARIABLE err)
 if(NOT rc EQUAL 0)
-  message(FATAL_ERROR "plot_bench.py exited with ${rc}: ${err}")
+  message(FATAL_ERROR "${PROG}.py exited with ${rc}: ${err}")
 endif()
 if(NOT EXISTS ${OUT})
   message(FATAL_ERROR "${OUT} not written")
@@ -21,13 +28,14 @@ endif()
 
 get_filename_component(dir ${OUT} DIRECTORY)
 file(WRITE ${dir}/bench_incomplete.json "{\"fk\": [], \"fk_batched_ns\": 1.0}\n")
-file(REMOVE ${dir}/bench_incomplete.png)
-execute_process(COMMAND ${PYTHON} ${SCRIPT} ${dir}/bench_incomplete.json ${dir}/bench_incomplete.png
+set(incomplete ${dir}/${PROG}_incomplete.png)
+file(REMOVE ${incomplete})
+execute_process(COMMAND ${PYTHON} ${SCRIPT} ${dir}/bench_incomplete.json ${incomplete}
                 RESULT_VARIABLE rc ERROR_VARIABLE err)
-if(NOT rc EQUAL 1 OR NOT err MATCHES "plot_bench: error: .*solvers")
-  message(FATAL_ERROR "incomplete JSON: expected exit 1 naming 'solvers', got ${rc}: ${err}")
+if(NOT rc EQUAL 1 OR NOT err MATCHES "${PROG}: error: .*${MISSING}")
+  message(FATAL_ERROR "incomplete JSON: expected exit 1 naming '${MISSING}', got ${rc}: ${err}")
 endif()
-if(EXISTS ${dir}/bench_incomplete.png)
+if(EXISTS ${incomplete})
   message(FATAL_ERROR "a figure was written for incomplete data")
 endif()
-message(STATUS "benchmark figure written; incomplete data refused")
+message(STATUS "${PROG}: figure written; incomplete data refused")
