@@ -41,6 +41,7 @@ TEST_CASE("LM and hybrid parameters are validated", "[solver][lm]") {
   CHECK(lm([](LmParams& p) { p.min_step = -1; }) == "LmParams::min_step");
   CHECK(lm([](LmParams& p) { p.max_damping = INFINITY; }) == "LmParams::max_damping");
   CHECK(lm([](LmParams& p) { p.stall_iterations = -1; }) == "LmParams::stall_iterations");
+  CHECK(lm([](LmParams& p) { p.stall_iterations = kMaxStallIterations + 1; }) == "LmParams::stall_iterations");
   CHECK(lm([](LmParams& p) { p.stall_decrease = 1.0; }) == "LmParams::stall_decrease");
   CHECK(lm([](LmParams& p) { p.gradient_tolerance = -1e-3; }) == "LmParams::gradient_tolerance");
   CHECK(lm([](LmParams& p) { p.gradient_tolerance = NAN; }) == "LmParams::gradient_tolerance");

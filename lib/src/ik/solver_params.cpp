@@ -71,7 +71,7 @@ struct Descriptions {
       .add("min_step", &LmParams::min_step, R::atLeast(0.0), "", "rad: a run ends when the projected step is shorter")
       .add("max_damping", &LmParams::max_damping, R::above(0.0), "Nielsen 1999",
            "a run ends when lambda grows past this (no descent found)")
-      .add("stall_iterations", &LmParams::stall_iterations, R::closed(0, 100000), "",
+      .add("stall_iterations", &LmParams::stall_iterations, R::closed(0, kMaxStallIterations), "",
            "a run ends when its objective fell by less than stall_decrease over this many iterations (checked from twice as many on); 0 = off")
       .add("stall_decrease", &LmParams::stall_decrease, R::rightOpen(0.0, 1.0), "",
            "the fraction by which the objective must fall every stall_iterations")

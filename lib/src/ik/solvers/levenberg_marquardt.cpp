@@ -55,7 +55,7 @@ LevenbergMarquardt::LevenbergMarquardt(SearchContext& s, const LmParams& params)
     : s_(s), p_(params), small_(s.dim() <= kernels::kMaxSmall), dense_(denseSolve(s)), g_(s.dim()), step_(s.dim()), q_trial_(s.dim()),
       h_(dense_ ? s.dim() : 0, dense_ ? s.dim() : 0), ldlt_(dense_ ? s.dim() : 0),
       frozen_(static_cast<std::size_t>(s.dim())),
-      history_(static_cast<std::size_t>(params.max_iterations)), damping_(Eigen::VectorXd::Ones(s.dim())),
+      compact_(s.problem().goal().type == GoalType::pose), damping_(Eigen::VectorXd::Ones(s.dim())),
       periodic_(static_cast<std::size_t>(s.dim()), 0) {
   const Robot& robot = s.problem().robot();
   for (int k = 0; k < robot.numSections(); ++k) {
@@ -111,25 +111,27 @@ double LevenbergMarquardt::run(Eigen::VectorXd& q) {
   const int n = s_.dim();
   const auto& lo = s_.lower();
   const auto& hi = s_.upper();
-  if (!s_.residualsAndJacobian(q, r_, jac_, &rc_)) return std::numeric_limits<double>::infinity();
+  if (!s_.residualsAndJacobian(q, r_, jac_, compact_ ? &rc_ : nullptr)) return std::numeric_limits<double>::infinity();
   double cost = 0.5 * r_.squaredNorm();
   double lambda = -1.0;
   const bool stop_at_tolerance = s_.options().stop_at_tolerance;
   const int stall = p_.stall_iterations;
   for (int it = 0; it < p_.max_iterations && !(stop_at_tolerance && s_.converged()); ++it) {
-    history_[it] = cost;
+    history_[it % kHistory] = cost;
     // A run that has stopped making progress is not worth its remaining iterations.
-    if (stall > 0 && it >= 2 * stall && cost > (1.0 - p_.stall_decrease) * history_[it - stall]) break;
+    if (stall > 0 && it >= 2 * stall && cost > (1.0 - p_.stall_decrease) * history_[(it - stall) % kHistory]) break;
     // Gauss-Newton model: minimise |r + J d|^2 + lambda d^T D d.
-    // jac_ and rc_ are the compact pair (SearchContext): the same J^T J and J^T r.
+    // For pose goals jac_ and rc_ are the compact pair (SearchContext): the same J^T J and J^T r.
+    const Eigen::VectorXd& rc = compact_ ? rc_ : r_;
     if (small_)
-      small_eq_.form(jac_, rc_, g_);
+      small_eq_.form(jac_, rc, g_);
     else
-      g_.noalias() = jac_.transpose() * rc_;
+      g_.noalias() = jac_.transpose() * rc;
     // Variables on a bound whose descent direction points outwards are frozen for this step.
     for (int j = 0; j < n; ++j)
       frozen_[j] = !periodic_[j] && ((q[j] <= lo[j] && g_[j] > 0.0) || (q[j] >= hi[j] && g_[j] < 0.0));
-    if (p_.gradient_tolerance > 0.0 && (it < 2 || cost > 0.5 * history_[it - 2]) && stationary(cost)) break;
+    if (p_.gradient_tolerance > 0.0 && (it < 2 || cost > 0.5 * history_[(it - 2) % kHistory]) && stationary(cost))
+      break;
     if (small_) {
       if (lambda < 0.0) lambda = p_.initial_damping * std::max(small_eq_.maxDiagonal(), 1e-12);
       if (!small_eq_.solve(lambda, damping_, frozen_, g_, step_)) {
@@ -172,7 +174,7 @@ double LevenbergMarquardt::run(Eigen::VectorXd& q) {
       q_trial_[j] = x;
     }
     if (std::sqrt(moved) <= p_.min_step || !q_trial_.allFinite()) break;
-    if (!s_.residualsAndJacobian(q_trial_, r_trial_, jac_trial_, &rc_trial_)) break;
+    if (!s_.residualsAndJacobian(q_trial_, r_trial_, jac_trial_, compact_ ? &rc_trial_ : nullptr)) break;
     const double trial_cost = 0.5 * r_trial_.squaredNorm();
     if (trial_cost < cost) {
       q.swap(q_trial_);

@@ -3,6 +3,7 @@
 
 #include <Eigen/Cholesky>
 #include <Eigen/Core>
+#include <array>
 #include <vector>
 
 #include "arcik/ik/search_context.hpp"
@@ -40,7 +41,11 @@ class LevenbergMarquardt {
   kernels::SmallNormalEquations small_eq_;
   Eigen::VectorXd res_, dir_, jd_, ad_;  // conjugate gradients
   std::vector<char> frozen_;
-  std::vector<double> history_;  // the objective at the start of each iteration of a run
+  // The objective at the start of the last kHistory iterations of a run (a ring: the stall
+  // test looks back stall_iterations <= kMaxStallIterations, the gradient test two).
+  static constexpr int kHistory = kMaxStallIterations + 1;
+  std::array<double, kHistory> history_{};
+  bool compact_;  // a pose goal: the compact Jacobian and rc_ (SearchContext::residualsAndJacobian)
   // The damping's diagonal D in (J^T J + lambda D): 1 for angles, 1 / l^2 for the length of a
   // section of home length l, so that extending by one section length is damped like bending by
   // one radian (both move the tip by about l). Without length variables D = I (Levenberg).

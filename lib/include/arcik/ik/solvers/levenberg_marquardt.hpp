@@ -12,6 +12,9 @@
 
 namespace arcik {
 
+// The longest window of LmParams::stall_iterations.
+inline constexpr int kMaxStallIterations = 32;
+
 // Thread safety: a value type; distinct objects may be used concurrently, one object not.
 struct LmParams {
   int max_iterations = 40;         // Jacobian evaluations per local run
