@@ -69,11 +69,12 @@ LevenbergMarquardt::LevenbergMarquardt(SearchContext& s, const LmParams& params)
 bool LevenbergMarquardt::stationary(double cost) const {
   // The scaled gradient test of MINPACK's lmder (More, Garbow & Hillstrom 1980): the cosine of
   // the angle between r and each free column J_j, |J_j^T r| / (|J_j| |r|), with J_j^T r = g_j.
-  const double r_norm = std::sqrt(2.0 * cost);
+  // Squared: g_j^2 <= gtol^2 |J_j|^2 |r|^2, no square root.
+  const double bound = p_.gradient_tolerance * p_.gradient_tolerance * 2.0 * cost;
   for (int j = 0; j < s_.dim(); ++j) {
     if (frozen_[j]) continue;
-    const double column = std::sqrt(small_ ? small_eq_.diagonal(j) : jac_.col(j).squaredNorm());
-    if (std::abs(g_[j]) > p_.gradient_tolerance * column * r_norm) return false;
+    const double column2 = small_ ? small_eq_.diagonal(j) : jac_.col(j).squaredNorm();
+    if (g_[j] * g_[j] > bound * column2) return false;
   }
   return true;
 }
