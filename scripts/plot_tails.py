@@ -70,7 +70,7 @@ def panel(ax, title, methods):
     ax.set_ylabel("fraction of queries slower")
     ax.set_title(f"{title}, {methods[0]['queries']} queries", fontsize=9)
     ax.grid(True, which="major", lw=0.3)
-    ax.legend(fontsize=7, loc="lower left")
+    ax.legend(fontsize=7, loc="upper right")
 
 
 def main():
