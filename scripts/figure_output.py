@@ -17,6 +17,8 @@ The contract with the programs that run the scripts (plan_scene, paper_experimen
 A caller treats exit 130/143, or death by a signal, as "interrupted" (and exits 130 itself).
 """
 
+import argparse
+import json
 import os
 import signal
 import stat
@@ -174,3 +176,48 @@ def save_png(fig, path, **savefig_args):
             _state["temporaries"].discard(tmp)
             _state["target"] = None
         raise
+
+
+def bench_figure_args(description):
+    """The command line of the scripts that draw arcik_bench's JSON (RESULTS.json OUT.png
+    [--quiet]); OUT.png is checked before any work (exit 1 with one line when it cannot be
+    written)."""
+    parser = argparse.ArgumentParser(prog=_state["prog"], description=description)
+    parser.add_argument("results", help="the JSON written by arcik_bench --json")
+    parser.add_argument("out", help="the PNG to write")
+    parser.add_argument("--quiet", action="store_true", help="print nothing on success")
+    args = parser.parse_args()
+    try:
+        check_target(args.out)
+    except OSError as e:
+        fail(f"cannot write {e}")
+    return args
+
+
+def write_png(fig, path, quiet=False, dpi=130):
+    """save_png, with a failure as one line and exit 1, and `PROG: wrote PATH` unless quiet."""
+    try:
+        save_png(fig, path, dpi=dpi)
+    except TargetError as e:
+        fail(f"cannot write {e}")
+    except OSError as e:
+        fail(f"cannot write {path}: {e}")
+    if not quiet:
+        print(f"{_state['prog']}: wrote {path}")
+
+
+def finish_bench_figure(fig, data, args):
+    """The bench figures' title (machine, date, a smoke run marked), layout and atomic write."""
+    note = " (smoke run: too few samples for conclusions)" if data.get("smoke") else ""
+    fig.suptitle(f"arcik_bench, {data.get('machine', '?')}, {data.get('date', '?')}{note}", fontsize=10)
+    fig.tight_layout()
+    write_png(fig, args.out, args.quiet)
+
+
+def load_json(path):
+    """The parsed JSON file at path; one line and exit 1 when it cannot be read or parsed."""
+    try:
+        with open(path, encoding="utf-8") as f:
+            return json.load(f)
+    except (OSError, ValueError) as e:
+        fail(f"{path}: {e}")

@@ -15,11 +15,6 @@ file that was at OUT.png kept; a calling program treats 130/143 as interrupted).
 The PNG is written to a temporary file beside it and renamed, so no half-written figure is left.
 """
 
-import argparse
-import json
-import os
-import sys
-
 import figure_output  # first: Ctrl-C during the slow imports below is handled too
 
 PROG = "plot_bench"
@@ -31,11 +26,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 
 
 def load(path):
-    try:
-        with open(path, encoding="utf-8") as f:
-            data = json.load(f)
-    except (OSError, ValueError) as e:
-        fail(f"{path}: {e}")
+    data = figure_output.load_json(path)
     for key in ("fk", "solvers", "fk_batched_ns"):
         if key not in data:
             fail(f"{path}: no '{key}' (run arcik_bench with its fk and solvers sections)")
@@ -108,28 +99,8 @@ def panel_pagmo(ax, pagmo):
     ax.legend(fontsize=8, loc="upper left")
 
 
-def save(fig, path, quiet):
-    # Written completely or not at all: a temporary file in the same directory, then renamed.
-    try:
-        figure_output.save_png(fig, path, dpi=130)
-    except figure_output.TargetError as e:
-        fail(f"cannot write {e}")
-    except OSError as e:
-        fail(f"cannot write {path}: {e}")
-    if not quiet:
-        print(f"{PROG}: wrote {path}")
-
-
 def main():
-    parser = argparse.ArgumentParser(prog=PROG, description="Draw arcik_bench's JSON results.")
-    parser.add_argument("results", help="the JSON written by arcik_bench --json")
-    parser.add_argument("out", help="the PNG to write")
-    parser.add_argument("--quiet", action="store_true", help="print nothing on success")
-    args = parser.parse_args()
-    try:
-        figure_output.check_target(args.out)  # before the work
-    except OSError as e:
-        fail(f"cannot write {e}")
+    args = figure_output.bench_figure_args("Draw arcik_bench's JSON results.")
     data = load(args.results)
     pagmo = data.get("pagmo", [])
     panels = 3 if pagmo else 2
@@ -138,10 +109,7 @@ def main():
     panel_solvers(axes[1], data["solvers"], data["fk_batched_ns"])
     if pagmo:
         panel_pagmo(axes[2], pagmo)
-    note = " (smoke run: too few samples for conclusions)" if data.get("smoke") else ""
-    fig.suptitle(f"arcik_bench, {data.get('machine', '?')}, {data.get('date', '?')}{note}", fontsize=10)
-    fig.tight_layout()
-    save(fig, args.out, args.quiet)
+    figure_output.finish_bench_figure(fig, data, args)
 
 
 if __name__ == "__main__":

@@ -14,8 +14,6 @@ Exit codes as plot_bench.py's: 0 figure written, 1 unreadable or incomplete data
 or not at all.
 """
 
-import argparse
-import json
 
 import figure_output  # first: Ctrl-C during the slow imports below is handled too
 
@@ -37,11 +35,7 @@ STYLE = {"arcik pso_lm": dict(color="tab:blue", lw=2.2),
 
 
 def load(path):
-    try:
-        with open(path, encoding="utf-8") as f:
-            data = json.load(f)
-    except (OSError, ValueError) as e:
-        fail(f"{path}: {e}")
+    data = figure_output.load_json(path)
     present = [key for key, _ in SETS if key in data]
     if not present:
         fail(f"{path}: no pose_position, pose_5dof or pose_6dof (run arcik_bench with its pose section)")
@@ -74,31 +68,13 @@ def panel(ax, title, methods):
 
 
 def main():
-    parser = argparse.ArgumentParser(prog=PROG, description="Draw the time-per-query tails of arcik_bench's pose section.")
-    parser.add_argument("results", help="the JSON written by arcik_bench --json")
-    parser.add_argument("out", help="the PNG to write")
-    parser.add_argument("--quiet", action="store_true", help="print nothing on success")
-    args = parser.parse_args()
-    try:
-        figure_output.check_target(args.out)  # before the work
-    except OSError as e:
-        fail(f"cannot write {e}")
+    args = figure_output.bench_figure_args("Draw the time-per-query tails of arcik_bench's pose section.")
     data = load(args.results)
     sets = [(key, title) for key, title in SETS if key in data]
     fig, axes = plt.subplots(1, len(sets), figsize=(5.0 * len(sets), 4.2), squeeze=False)
     for ax, (key, title) in zip(axes[0], sets):
         panel(ax, title, data[key])
-    note = " (smoke run: too few samples for conclusions)" if data.get("smoke") else ""
-    fig.suptitle(f"arcik_bench, {data.get('machine', '?')}, {data.get('date', '?')}{note}", fontsize=10)
-    fig.tight_layout()
-    try:
-        figure_output.save_png(fig, args.out, dpi=130)
-    except figure_output.TargetError as e:
-        fail(f"cannot write {e}")
-    except OSError as e:
-        fail(f"cannot write {args.out}: {e}")
-    if not args.quiet:
-        print(f"{PROG}: wrote {args.out}")
+    figure_output.finish_bench_figure(fig, data, args)
 
 
 if __name__ == "__main__":

@@ -604,6 +604,36 @@ Matrix3X backbonePoints(const Robot& robot, const Eigen::VectorXd& q, int sample
 
 namespace {
 
+// One section's step of the Jacobians' pass from the base (positionJacobianColumns, tipJacobian):
+// its end frame from the frame (r, o) at its start, with the shape values of arcValues (no libm
+// call in range) and the tip's velocity parts that do not depend on the lever arm.
+struct JacobianStep {
+  SectionState st;
+  double l, c, sn, lg, lh, g, h, dg, dh;
+  Eigen::Matrix3d r_next;
+  Eigen::Vector3d o_next, axis;
+
+  ARCIK_INLINE JacobianStep(const Robot& robot, const Eigen::VectorXd& q, int k, const Eigen::Matrix3d& r,
+                            const Eigen::Vector3d& o, bool paper)
+      : st(sectionState(robot, q, k)), l(st.length) {
+    arcValues(l, st.theta, c, sn, lg, lh);
+    g = lg / l;
+    h = lh / l;
+    detail::arcDerivatives(st.theta, sn, c, g, h, dg, dh);
+    r_next = r * arcRotation(c, sn, st.cp, st.sp, robot.rotation());
+    o_next = o + r * Eigen::Vector3d(lg * st.cp, lg * st.sp, lh);
+    axis = r * Eigen::Vector3d(paper ? st.sp : -st.sp, st.cp, 0.0);
+  }
+  // R_{j-1} dp_j/dtheta, R_{j-1} dp_j/dphi, R_{j-1} p_j / l (the length's column), and the
+  // plane's angular velocity w = s (z_{j-1} - z_j).
+  ARCIK_INLINE Eigen::Vector3d dTheta(const Eigen::Matrix3d& r) const { return r * Eigen::Vector3d(l * dg * st.cp, l * dg * st.sp, l * dh); }
+  ARCIK_INLINE Eigen::Vector3d dPhi(const Eigen::Matrix3d& r) const { return r * Eigen::Vector3d(-lg * st.sp, lg * st.cp, 0.0); }
+  ARCIK_INLINE Eigen::Vector3d dLength(const Eigen::Matrix3d& r) const { return r * Eigen::Vector3d(g * st.cp, g * st.sp, h); }
+  ARCIK_INLINE Eigen::Vector3d planeRate(const Eigen::Matrix3d& r, bool paper) const {
+    return paper ? Eigen::Vector3d(r_next.col(2) - r.col(2)) : Eigen::Vector3d(r.col(2) - r_next.col(2));
+  }
+};
+
 // The position Jacobian's columns (the tip's linear velocity, world frame, per unit rate of each
 // variable), section by section from the base, with the lever arms to a known tip:
 //   theta_j: v = R_{j-1} dp_j/dtheta + w x (tip - o_j), w = R_{j-1} a_j with a_j the axis of R_j,
@@ -616,28 +646,13 @@ void positionJacobianColumns(const Robot& robot, const Eigen::VectorXd& q, const
   Eigen::Matrix3d r = robot.base().linear();
   Eigen::Vector3d o = robot.base().translation();
   for (int k = 0; k < robot.numSections(); ++k) {
-    const SectionState st = sectionState(robot, q, k);
-    // The shape values as tipJacobian's (arcValues: no libm call in range).
-    const double l = st.length, t = st.theta;
-    double c, sn, lg, lh, dg, dh;
-    arcValues(l, t, c, sn, lg, lh);
-    const double g = lg / l, h = lh / l;
-    detail::arcDerivatives(t, sn, c, g, h, dg, dh);
-    const Eigen::Matrix3d r_next = r * arcRotation(c, sn, st.cp, st.sp, robot.rotation());
-    const Eigen::Vector3d o_next = o + r * Eigen::Vector3d(lg * st.cp, lg * st.sp, lh);
-    const Eigen::Vector3d arm = tip - o_next;
-    const Eigen::Vector3d axis = r * Eigen::Vector3d(paper ? st.sp : -st.sp, st.cp, 0.0);
-    const int ti = robot.thetaIndex(k);
-    lin.col(ti) = r * Eigen::Vector3d(l * dg * st.cp, l * dg * st.sp, l * dh) + axis.cross(arm);
-    if (const int i = robot.phiIndex(k); i >= 0) {
-      const Eigen::Vector3d dz = paper ? Eigen::Vector3d(r_next.col(2) - r.col(2)) : Eigen::Vector3d(r.col(2) - r_next.col(2));
-      lin.col(i) = r * Eigen::Vector3d(-lg * st.sp, lg * st.cp, 0.0) + dz.cross(arm);
-    }
-    if (const int i = robot.lengthIndex(k); i >= 0) {
-      lin.col(i) = r * Eigen::Vector3d(g * st.cp, g * st.sp, h);  // p_k / l
-    }
-    r = r_next;
-    o = o_next;
+    const JacobianStep a(robot, q, k, r, o, paper);
+    const Eigen::Vector3d arm = tip - a.o_next;
+    lin.col(robot.thetaIndex(k)) = a.dTheta(r) + a.axis.cross(arm);
+    if (const int i = robot.phiIndex(k); i >= 0) lin.col(i) = a.dPhi(r) + a.planeRate(r, paper).cross(arm);
+    if (const int i = robot.lengthIndex(k); i >= 0) lin.col(i) = a.dLength(r);
+    r = a.r_next;
+    o = a.o_next;
   }
 }
 
@@ -661,29 +676,21 @@ void tipJacobian(const Robot& robot, const Eigen::VectorXd& q, Matrix6X& jacobia
   Eigen::Matrix3d r = robot.base().linear();
   Eigen::Vector3d o = robot.base().translation();
   for (int k = 0; k < robot.numSections(); ++k) {
-    const SectionState st = sectionState(robot, q, k);
-    const double l = st.length, t = st.theta;
-    double c, sn, lg, lh, dg, dh;
-    arcValues(l, t, c, sn, lg, lh);
-    const double g = lg / l, h = lh / l;
-    detail::arcDerivatives(t, sn, c, g, h, dg, dh);
-    const Eigen::Matrix3d r_next = r * arcRotation(c, sn, st.cp, st.sp, robot.rotation());
-    const Eigen::Vector3d o_next = o + r * Eigen::Vector3d(lg * st.cp, lg * st.sp, lh);
-    const Eigen::Vector3d axis = r * Eigen::Vector3d(paper ? st.sp : -st.sp, st.cp, 0.0);
+    const JacobianStep a(robot, q, k, r, o, paper);
     const int ti = robot.thetaIndex(k);
-    jacobian.col(ti).head<3>() = r * Eigen::Vector3d(l * dg * st.cp, l * dg * st.sp, l * dh) - axis.cross(o_next);
-    jacobian.col(ti).tail<3>() = axis;
+    jacobian.col(ti).head<3>() = a.dTheta(r) - a.axis.cross(a.o_next);
+    jacobian.col(ti).tail<3>() = a.axis;
     if (const int i = robot.phiIndex(k); i >= 0) {
-      const Eigen::Vector3d dz = paper ? Eigen::Vector3d(r_next.col(2) - r.col(2)) : Eigen::Vector3d(r.col(2) - r_next.col(2));
-      jacobian.col(i).head<3>() = r * Eigen::Vector3d(-lg * st.sp, lg * st.cp, 0.0) - dz.cross(o_next);
+      const Eigen::Vector3d dz = a.planeRate(r, paper);
+      jacobian.col(i).head<3>() = a.dPhi(r) - dz.cross(a.o_next);
       jacobian.col(i).tail<3>() = dz;
     }
     if (const int i = robot.lengthIndex(k); i >= 0) {
-      jacobian.col(i).head<3>() = r * Eigen::Vector3d(g * st.cp, g * st.sp, h);  // p_k / l
+      jacobian.col(i).head<3>() = a.dLength(r);  // p_k / l
       jacobian.col(i).tail<3>().setZero();
     }
-    r = r_next;
-    o = o_next;
+    r = a.r_next;
+    o = a.o_next;
   }
   for (int j = 0; j < jacobian.cols(); ++j)
     jacobian.col(j).head<3>() += Eigen::Vector3d(jacobian.col(j).tail<3>()).cross(o);
