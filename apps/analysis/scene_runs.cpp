@@ -47,7 +47,9 @@ std::vector<SceneRun> runScene(const SceneSetup& setup, const SceneRunPlan& plan
     r.run = i;
     r.seed = options.seed;
     r.result = solveCollisionAware(*solver, setup.problem, setup.checker, options, penalize);
-    r.within_tolerance = r.result.ik.error_mm <= options.tolerance_mm;
+    // Both tolerances for a direction or pose goal, as SolveResult::converged() judges them.
+    r.within_tolerance = r.result.ik.error_mm <= options.tolerance_mm &&
+                         (!setup.problem.goal().hasAngle() || r.result.ik.angle_error_rad <= options.angle_tolerance_rad);
     r.obstacle_clearance_mm = setup.obstacle_checker->clearance(r.result.ik.q, scratch);
     out.push_back(std::move(r));
     if (progress) progress(i + 1, plan.runs);

@@ -48,7 +48,9 @@ struct SceneRun {
   int run = 0;
   std::uint64_t seed = 0;
   CollisionAwareResult result;  // result.ik: theta, tip, error, time, evaluations, status
-  bool within_tolerance = false;  // result.ik.error_mm <= tolerance (whatever the collisions)
+  // result.ik.error_mm <= tolerance and, for a direction or pose goal, angle_error_rad <=
+  // angle_tolerance (whatever the collisions)
+  bool within_tolerance = false;
   // Signed clearance to the obstacles alone (kInfinity without obstacles); result.clearance_mm
   // also counts self pairs.
   double obstacle_clearance_mm = kInfinity;

@@ -120,6 +120,31 @@ TEST_CASE("scene runs: plan from the scene, validation, determinism, summary and
   }
 }
 
+// A pose goal: within_tolerance needs the angle tolerance too. With PSO on a budget too small
+// for 1e-6 rad, runs can be within the position tolerance and still miss the angle.
+TEST_CASE("scene runs: within_tolerance of a pose goal needs both tolerances", "[scene]") {
+  const Scene scene = loadScene(kSource + "/scenes/placed_base_6dof.yaml");
+  REQUIRE(scene.goal.type == GoalType::pose);
+  const SceneSetup setup = makeSceneSetup(scene);
+  SceneRunPlan plan = scenePlan(scene);
+  plan.runs = 8;
+  plan.options.seed = 3;
+  const auto runs = runScene(setup, plan);
+  for (const auto& r : runs) {
+    const bool position = r.result.ik.error_mm <= plan.options.tolerance_mm;
+    const bool angle = r.result.ik.angle_error_rad <= plan.options.angle_tolerance_rad;
+    CHECK(r.within_tolerance == (position && angle));
+    if (r.result.success()) CHECK(r.within_tolerance);
+  }
+  plan.solver = "pso";
+  plan.options.tolerance_mm = 1.0;
+  plan.options.angle_tolerance_rad = 1e-9;
+  for (const auto& r : runScene(setup, plan)) {
+    CHECK_FALSE(r.within_tolerance);  // the angle is never within 1e-9 rad
+    CHECK(r.result.ik.angle_error_rad > 1e-9);
+  }
+}
+
 TEST_CASE("scene loader validates obstacles through Obstacle::validate, at the obstacle's key", "[scene]") {
   Scene scene = parseScene("robot: {preset: dcm_s_cdcr}\n"
                            "obstacles:\n"
