@@ -120,8 +120,8 @@ TEST_CASE("scene runs: plan from the scene, validation, determinism, summary and
   }
 }
 
-// A pose goal: within_tolerance needs the angle tolerance too. With PSO on a budget too small
-// for 1e-6 rad, runs can be within the position tolerance and still miss the angle.
+// A pose goal: within_tolerance needs the angle tolerance too. PSO's runs come within 20 mm of
+// the goal but never within 1e-9 rad of its orientation.
 TEST_CASE("scene runs: within_tolerance of a pose goal needs both tolerances", "[scene]") {
   const Scene scene = loadScene(kSource + "/scenes/placed_base_6dof.yaml");
   REQUIRE(scene.goal.type == GoalType::pose);
@@ -137,11 +137,12 @@ TEST_CASE("scene runs: within_tolerance of a pose goal needs both tolerances", "
     if (r.result.success()) CHECK(r.within_tolerance);
   }
   plan.solver = "pso";
-  plan.options.tolerance_mm = 1.0;
+  plan.options.tolerance_mm = 20.0;
   plan.options.angle_tolerance_rad = 1e-9;
   for (const auto& r : runScene(setup, plan)) {
-    CHECK_FALSE(r.within_tolerance);  // the angle is never within 1e-9 rad
-    CHECK(r.result.ik.angle_error_rad > 1e-9);
+    REQUIRE(r.result.ik.error_mm <= plan.options.tolerance_mm);  // within the position tolerance
+    REQUIRE(r.result.ik.angle_error_rad > 1e-9);
+    CHECK_FALSE(r.within_tolerance);  // but not the angle's
   }
 }
 

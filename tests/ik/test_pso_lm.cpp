@@ -246,3 +246,27 @@ TEST_CASE("the tests keep converging runs", "[solver][lm]") {
   CHECK(ok_without > n / 2);
   CHECK(ok_restarts == n);
 }
+
+// From the straight robot (a saddle for goals just off its axis: the residual along z, the
+// columns lateral), a run first creeps sideways with its residual nearly orthogonal to the
+// columns. The tests must let it escape: every run that converges with them off converges with
+// them on.
+TEST_CASE("the tests keep runs that start at a saddle", "[solver][lm]") {
+  const Robot robot = dcmSCdcr();
+  int lost = 0, converging = 0;
+  for (double e = 0.01; e < 20.0; e *= 2.0) {
+    for (double z = 200.0; z <= 355.0; z += 15.0) {
+      const IkProblem problem(robot, Eigen::Vector3d(e, e, z));
+      SolveOptions o;
+      o.iterations = 1;
+      o.initial_guess = Eigen::VectorXd::Zero(4);
+      o.tolerance_mm = 1e-9;
+      const bool off = LmSolver(rulesOff()).solve(problem, o).error_mm <= 1e-6;
+      const bool on = LmSolver().solve(problem, o).error_mm <= 1e-6;
+      converging += off;
+      lost += off && !on;
+    }
+  }
+  CHECK(converging > 50);
+  CHECK(lost == 0);
+}

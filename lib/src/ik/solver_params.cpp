@@ -74,9 +74,9 @@ struct Descriptions {
       .add("stall_iterations", &LmParams::stall_iterations, R::closed(0, kMaxStallIterations), "",
            "a run ends when its objective fell by less than stall_decrease over this many iterations (checked from twice as many on); 0 = off")
       .add("stall_decrease", &LmParams::stall_decrease, R::rightOpen(0.0, 1.0), "",
-           "the fraction by which the objective must fall every stall_iterations")
+           "the fraction by which the objective must fall over any stall_iterations; 0 also turns the test off")
       .add("gradient_tolerance", &LmParams::gradient_tolerance, R::rightOpen(0.0, 1.0), "More, Garbow & Hillstrom 1980 (MINPACK gtol)",
-           "a run ends at a stationary point: |J_j^T r| <= gtol |J_j| |r| for every free column j, the objective no longer halving; 0 = off")
+           "a run ends at a stationary point: |J_j^T r| <= gtol |J_j| |r| for every free column j, the objective no longer halving, from the 8th iteration on; 0 = off")
       .rule("max_damping", [](const LmParams& p) { return p.max_damping > p.initial_damping; }, "> initial_damping");
 
   const ParamDescription<PsoParams> pso = ParamDescription<PsoParams>("PsoParams")

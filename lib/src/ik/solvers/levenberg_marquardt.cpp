@@ -131,7 +131,10 @@ double LevenbergMarquardt::run(Eigen::VectorXd& q) {
     // Variables on a bound whose descent direction points outwards are frozen for this step.
     for (int j = 0; j < n; ++j)
       frozen_[j] = !periodic_[j] && ((q[j] <= lo[j] && g_[j] > 0.0) || (q[j] >= hi[j] && g_[j] < 0.0));
-    if (p_.gradient_tolerance > 0.0 && (it < 2 || cost > 0.5 * history_[(it - 2) % kHistory]) && stationary(cost))
+    // Not in a run's first iterations: a start near a saddle (the straight robot below an
+    // off-axis goal) has its residual nearly orthogonal to the columns before it escapes.
+    if (p_.gradient_tolerance > 0.0 && it >= kGradientTestFrom && cost > 0.5 * history_[(it - 2) % kHistory] &&
+        stationary(cost))
       break;
     if (small_) {
       if (lambda < 0.0) lambda = p_.initial_damping * std::max(small_eq_.maxDiagonal(), 1e-12);

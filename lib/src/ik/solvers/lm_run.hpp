@@ -43,7 +43,8 @@ class LevenbergMarquardt {
   std::vector<char> frozen_;
   // The objective at the start of the last kHistory iterations of a run (a ring: the stall
   // test looks back stall_iterations <= kMaxStallIterations, the gradient test two).
-  static constexpr int kHistory = 2 * kMaxStallIterations;  // a power of two: % is a mask
+  static constexpr int kHistory = 2 * kMaxStallIterations;  // a power of two (iterations are >= 0)
+  static constexpr int kGradientTestFrom = 8;  // the first iteration the gradient test may end
   std::array<double, kHistory> history_{};
   bool compact_;  // a pose goal: the compact Jacobian and rc_ (SearchContext::residualsAndJacobian)
   // The damping's diagonal D in (J^T J + lambda D): 1 for angles, 1 / l^2 for the length of a

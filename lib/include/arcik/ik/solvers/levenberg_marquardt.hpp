@@ -28,7 +28,7 @@ struct LmParams {
   double gradient_tolerance = 3e-3;  // ... when the residual is this nearly orthogonal to every
                                    // free Jacobian column (MINPACK's gtol: |J_j^T r| <= gtol
                                    // |J_j| |r|) and the objective fell by less than half over
-                                   // the last two iterations (0: off)
+                                   // the last two iterations, from the 8th iteration on (0: off)
 
   void validate() const;
 };
