@@ -8,6 +8,7 @@ function of the base seed and the cell index, so the map does not depend on the 
 worker count, the thread count or on a task being rerun. Budgets are iteration and evaluation
 counts, never time limits, for the same reason.
 """
+import hashlib
 import json
 import math
 import os
@@ -24,6 +25,7 @@ STREAM_REACH = 0x57535245  # arcik's seed streams of the workspace maps (arcik/s
 STREAM_DEX = 0x57534458
 MAX_CELLS = 10 ** 8
 DEFAULT_CHUNK = 1024
+DIRECTION_MAX_EVALUATIONS = 2000  # the direction solves' default cap (docs/workspace.md, "Budgets")
 
 
 class GridError(ValueError):
@@ -212,40 +214,60 @@ def directions(n=26):
 
 # Tasks
 
-def run_chunk(source, grid_spec, start, stop, options):
+def reach_lower_bound(robot, points):
+    """A lower bound on the position error of any configuration at each point: its distance from
+    the base position minus the robot's longest total length (extensible sections at
+    length_max). A section's chord is at most its arc length, so the tip is never farther from
+    the base than the sum of the lengths; points whose bound exceeds the tolerance are out of
+    reach and need no solve."""
+    centre = np.asarray(robot.base)[:3, 3]
+    return np.linalg.norm(np.asarray(points, dtype=np.float64) - centre, axis=1) - robot.total_length
+
+
+# A skipped cell's bound must exceed the tolerance by this much (mm), far above the rounding of
+# forward kinematics, so that no cell a solve could reach is ever skipped.
+SKIP_MARGIN_MM = 1e-6
+
+
+def _budget(options, prefix=""):
+    return {k: options[prefix + k] for k in ("population", "iterations", "max_evaluations")
+            if options.get(prefix + k) is not None}
+
+
+def _direction_budget(options):
+    """The direction solves' budget: direction_population and direction_iterations, or the reach
+    solves' when None; direction_max_evaluations, or max_evaluations when None (0: no cap)."""
+    budget = _budget(options)
+    for k in ("population", "iterations", "max_evaluations"):
+        if options.get("direction_" + k) is not None:
+            budget[k] = options["direction_" + k]
+    return budget
+
+
+def run_chunk(source, grid_spec, start, stop, options, reach=None):
     """Cells start..stop (start a multiple of BLOCK) of a map: a pure function of its arguments,
-    the unit of work of a Dask task. Returns a dict of arrays."""
+    the unit of work of a Dask task. Returns a dict of arrays. reach: the chunk's arrays of a
+    reachability map computed with the same options (a dexterity map then only adds the
+    direction solves)."""
     robot, checker = _build(source)
     grid = Grid(grid_spec["x"], grid_spec["y"], grid_spec["z"], grid_spec["step"])
     solver = arcik.make_solver(options["solver"], **options.get("params", {}))
     problem = arcik.IkProblem(robot, [0.0, 0.0, 0.0])
     if checker is not None and options.get("penalize", True):
         problem = problem.with_term(arcik.CollisionPenalty(checker))
-    budget = {k: options[k] for k in ("population", "iterations", "max_evaluations") if options.get(k) is not None}
     tol = options["tolerance_mm"]
     threads = options.get("threads", 1)
     points = grid.points(start, stop)
     count = stop - start
-    error = np.empty(count)
-    q = np.empty((count, robot.num_variables))
-    for b in range(start, stop, BLOCK):
-        e = min(b + BLOCK, stop)
-        r = arcik.solve_batch(solver, problem, points[b - start:e - start], threads=threads,
-                              seed=arcik.derive_seed(options["seed"], STREAM_REACH, b // BLOCK),
-                              tolerance_mm=tol, stop_at_tolerance=True, **budget)
-        if r.interrupted:  # Ctrl-C: the chunk is dropped whole
-            raise KeyboardInterrupt
-        error[b - start:e - start] = r.error_mm
-        q[b - start:e - start] = r.q
-    out = {"error_mm": error, "reachable": error <= tol, "q": q}
-    if checker is not None:
-        clearance = checker.clearances(q)
-        out["clearance_mm"] = clearance
-        out["collision_free"] = out["reachable"] & (clearance > 0)
+    if reach is not None:
+        out = {k: np.asarray(v).copy() for k, v in reach.items()}
+    else:
+        out = _reach_chunk(robot, checker, solver, problem, points, start, stop, options)
     dirs = options.get("directions")
     if dirs is not None:
         dirs = np.asarray(dirs)
         angle_tol = options["angle_tolerance_rad"]
+        budget = _direction_budget(options)
         fraction = np.full(count, np.nan)
         usable = out["collision_free"] if checker is not None else out["reachable"]
         for c in np.flatnonzero(usable):
@@ -263,13 +285,47 @@ def run_chunk(source, grid_spec, start, stop, options):
     return out
 
 
+def _reach_chunk(robot, checker, solver, problem, points, start, stop, options):
+    """The reachability arrays of cells start..stop. The solved cells of seed block b (all of them,
+    or those not provably out of reach) are one solve_batch with the seed
+    derive_seed(seed, STREAM_REACH, b)."""
+    tol = options["tolerance_mm"]
+    count = stop - start
+    bound = reach_lower_bound(robot, points)
+    solved = ~(bound > tol + SKIP_MARGIN_MM) if options.get("skip_out_of_reach", True) else np.ones(count, bool)
+    error = np.where(solved, np.nan, bound)  # a skipped cell's error: the lower bound
+    q = np.full((count, robot.num_variables), np.nan)
+    budget = _budget(options)
+    for b in range(start, stop, BLOCK):
+        e = min(b + BLOCK, stop)
+        rows = np.flatnonzero(solved[b - start:e - start]) + (b - start)
+        if rows.size == 0:
+            continue
+        r = arcik.solve_batch(solver, problem, points[rows], threads=options.get("threads", 1),
+                              seed=arcik.derive_seed(options["seed"], STREAM_REACH, b // BLOCK),
+                              tolerance_mm=tol, stop_at_tolerance=True, **budget)
+        if r.interrupted:  # Ctrl-C: the chunk is dropped whole
+            raise KeyboardInterrupt
+        error[rows] = r.error_mm
+        q[rows] = r.q
+    out = {"error_mm": error, "reachable": solved & (error <= tol), "q": q, "solved": solved}
+    if checker is not None:
+        clearance = np.full(count, np.nan)
+        if np.any(solved):
+            clearance[solved] = checker.clearances(q[solved])
+        out["clearance_mm"] = clearance
+        out["collision_free"] = out["reachable"] & (clearance > 0)
+    return out
+
+
 # Results
 
 class WorkspaceMap:
     """A computed map: the grid axes x, y, z (mm) and per-cell arrays of shape (nx, ny, nz):
-    reachable, error_mm, q (nx, ny, nz, n); in a scene collision_free and clearance_mm; in a
-    dexterity map fraction (NaN where not reached) and the directions. complete marks the cells
-    computed (all of them unless partial, after Ctrl-C)."""
+    reachable, error_mm, q (nx, ny, nz, n), solved (false where the cell is provably out of reach
+    and was not solved: error_mm is then that lower bound and q NaN); in a scene collision_free
+    and clearance_mm (NaN where not solved); in a dexterity map fraction (NaN where not reached).
+    complete marks the cells computed (all of them unless partial, after Ctrl-C)."""
 
     def __init__(self, grid, arrays, complete, meta):
         self.grid = grid
@@ -334,6 +390,8 @@ class WorkspaceMap:
             "reachable_cells": int(np.count_nonzero(self.reachable)),
             "reachable_volume_mm3": self.reachable_volume_mm3(),
         })
+        if hasattr(self, "solved"):
+            s["solved_cells"] = int(np.count_nonzero(self.solved))
         if self.in_scene:
             s["collision_free_cells"] = int(np.count_nonzero(self.collision_free))
             s["collision_free_volume_mm3"] = self.collision_free_volume_mm3()
@@ -469,7 +527,8 @@ def _atomic_figure(fig, path):
 
 # Running maps
 
-def _options(robot, solver, params, seed, tolerance_mm, population, iterations, max_evaluations, threads):
+def _options(robot, solver, params, seed, tolerance_mm, population, iterations, max_evaluations, threads,
+             skip_out_of_reach=True):
     if not isinstance(seed, (int, np.integer)) or isinstance(seed, bool) or not 0 <= int(seed) < 2 ** 64:
         raise GridError(f"seed must be an integer in 0..2^64-1 (got {seed!r})")
     tol = _finite_number(tolerance_mm, "tolerance_mm")
@@ -478,7 +537,17 @@ def _options(robot, solver, params, seed, tolerance_mm, population, iterations, 
     arcik.make_solver(solver, **(params or {}))  # a bad solver or parameter fails here, before any work
     return {"solver": solver, "params": dict(params or {}), "seed": int(seed), "tolerance_mm": tol,
             "population": population, "iterations": iterations, "max_evaluations": max_evaluations,
-            "threads": threads}
+            "threads": threads, "skip_out_of_reach": bool(skip_out_of_reach)}
+
+
+# The options a reachability map depends on (a dexterity map may reuse a map computed with the same).
+_REACH_KEYS = ("solver", "params", "seed", "tolerance_mm", "population", "iterations", "max_evaluations",
+               "skip_out_of_reach")
+
+
+def _reach_key(source, grid, options):
+    text = json.dumps([source, grid.spec(), {k: options[k] for k in _REACH_KEYS}], sort_keys=True)
+    return hashlib.sha256(text.encode()).hexdigest()[:32]
 
 
 def _chunks(size, chunk_size):
@@ -523,25 +592,37 @@ class _Progress:
             sys.stderr.write("\n")
 
 
-def _compute(robot_or_scene, spacing, counts, bounds, options, chunk_size, client, progress, dirs, max_cells):
+def _compute(robot_or_scene, spacing, counts, bounds, options, chunk_size, client, progress, dirs, max_cells,
+             reach=None):
     source = source_of(robot_or_scene)
     robot, checker = _build(source)
     grid = make_grid(robot, spacing=spacing, counts=counts, bounds=bounds, max_cells=max_cells)
+    key = _reach_key(source, grid, options)
+    if reach is not None:
+        if reach.partial or reach.meta.get("reach_key") != key:
+            raise GridError("reach: a complete reachability map of the same source, grid and options is needed "
+                            "(solver, params, seed, tolerance_mm, budget, skip_out_of_reach)")
     if dirs is not None:
         options = dict(options, directions=dirs.tolist())
     chunks = _chunks(grid.size, chunk_size)
     spec = grid.spec()
-    names = ["error_mm", "reachable", "q"] + (["clearance_mm", "collision_free"] if checker is not None else []) + \
-            (["fraction"] if dirs is not None else [])
+    reach_names = ["error_mm", "reachable", "q", "solved"] + \
+        (["clearance_mm", "collision_free"] if checker is not None else [])
+    names = reach_names + (["fraction"] if dirs is not None else [])
     n = robot.num_variables
     arrays = {"error_mm": np.full(grid.size, np.nan), "reachable": np.zeros(grid.size, bool),
-              "q": np.full((grid.size, n), np.nan)}
+              "q": np.full((grid.size, n), np.nan), "solved": np.zeros(grid.size, bool)}
     if checker is not None:
         arrays["clearance_mm"] = np.full(grid.size, np.nan)
         arrays["collision_free"] = np.zeros(grid.size, bool)
     if dirs is not None:
         arrays["fraction"] = np.full(grid.size, np.nan)
     complete = np.zeros(grid.size, bool)
+    flat = None if reach is None else {k: getattr(reach, k).reshape((grid.size,) + getattr(reach, k).shape[3:])
+                                       for k in reach_names}
+
+    def given(a, b):
+        return None if flat is None else {k: v[a:b] for k, v in flat.items()}
 
     def store(a, b, out):
         for k in names:
@@ -550,18 +631,18 @@ def _compute(robot_or_scene, spacing, counts, bounds, options, chunk_size, clien
         bar.update(b - a)
 
     bar = _Progress(grid.size, progress, "cell")
-    t0 = time.monotonic()
+    t0, cpu0 = time.monotonic(), time.process_time()
     futures = []
     try:
         if client is None:
             for a, b in chunks:
-                store(a, b, run_chunk(source, spec, a, b, options))
+                store(a, b, run_chunk(source, spec, a, b, options, given(a, b)))
         else:
             from dask.distributed import as_completed
             from dask.base import tokenize
-            token = tokenize(source, spec, options)
-            futures = [client.submit(run_chunk, source, spec, a, b, options, key=f"arcik-ws-{token}-{a}",
-                                     retries=3) for a, b in chunks]
+            token = tokenize(source, spec, options, reach is not None)
+            futures = [client.submit(run_chunk, source, spec, a, b, options, given(a, b),
+                                     key=f"arcik-ws-{token}-{a}", retries=3) for a, b in chunks]
             where = {f.key: ab for f, ab in zip(futures, chunks)}
             for f in as_completed(futures):
                 a, b = where[f.key]
@@ -576,45 +657,72 @@ def _compute(robot_or_scene, spacing, counts, bounds, options, chunk_size, clien
             "solver": options["solver"], "params": options["params"], "seed": options["seed"],
             "tolerance_mm": options["tolerance_mm"], "population": options["population"],
             "iterations": options["iterations"], "max_evaluations": options["max_evaluations"],
+            "skip_out_of_reach": options["skip_out_of_reach"], "reach_key": key,
             "chunk_size": chunks[0][1] - chunks[0][0] if chunks else 0, "seconds": time.monotonic() - t0,
+            "cpu_seconds": time.process_time() - cpu0,
             "workers": len(client.scheduler_info()["workers"]) if client is not None else 0}
     if dirs is not None:
         meta["directions"] = len(dirs)
         meta["angle_tolerance_rad"] = options["angle_tolerance_rad"]
+        for k in ("population", "iterations", "max_evaluations"):
+            meta["direction_" + k] = options["direction_" + k]
+        meta["reused_reach"] = reach is not None
+        if reach is not None:
+            meta["reach_seconds"] = reach.meta["seconds"]
     return WorkspaceMap(grid, arrays, complete, meta)
 
 
 def reachability(robot_or_scene, spacing=None, counts=None, bounds=None, tolerance_mm=1.0, solver="pso_lm",
                  params=None, seed=1, chunk_size=DEFAULT_CHUNK, client=None, progress=True, threads=0,
-                 population=None, iterations=None, max_evaluations=None, max_cells=MAX_CELLS):
+                 population=None, iterations=None, max_evaluations=None, max_cells=MAX_CELLS,
+                 skip_out_of_reach=True):
     """The reachability map of a robot (Robot, preset name) or a scene (Scene, path): position IK
     at every grid cell; reachable where the best error is within tolerance_mm; in a scene with
     the scene's collision penalty, collision_free where also clearance_mm > 0. client: a
     dask.distributed.Client to run the chunks on (else this process, on `threads` threads).
     progress: a tqdm bar (or a line) on stderr, False for none, or a callable(done, total).
+    skip_out_of_reach: cells farther from the base than the robot's total length plus the
+    tolerance are not solved (solved false, error_mm the lower bound reach_lower_bound, q NaN).
     Ctrl-C returns the cells done so far, marked partial (complete says which)."""
     robot, _ = _build(source_of(robot_or_scene))
     options = _options(robot, solver, params, seed, tolerance_mm, population, iterations, max_evaluations,
-                       1 if client is not None and threads == 0 else threads)
+                       1 if client is not None and threads == 0 else threads, skip_out_of_reach)
     return _compute(robot_or_scene, spacing, counts, bounds, options, chunk_size, client, progress, None, max_cells)
+
+
+def _positive_int_or_none(value, what):
+    if value is not None and (isinstance(value, bool) or int(value) != value or value < 0):
+        raise GridError(f"{what} must be a non-negative integer or None (got {value!r})")
+    return None if value is None else int(value)
 
 
 def dexterity(robot_or_scene, spacing=None, counts=None, bounds=None, directions=26, angle_tolerance_rad=0.05,
               tolerance_mm=1.0, solver="pso_lm", params=None, seed=1, chunk_size=DEFAULT_CHUNK, client=None,
-              progress=True, threads=0, population=None, iterations=None, max_evaluations=None, max_cells=MAX_CELLS):
+              progress=True, threads=0, population=None, iterations=None, max_evaluations=None, max_cells=MAX_CELLS,
+              skip_out_of_reach=True, direction_population=None, direction_iterations=None,
+              direction_max_evaluations=DIRECTION_MAX_EVALUATIONS, reach=None):
     """The reachability map plus, for every reachable (in a scene collision-free) cell, the
     fraction of tip directions (26, or an int N: a Fibonacci sphere of N) reached by 5-DoF IK
     (position within tolerance_mm, direction within angle_tolerance_rad, collision-free in a
-    scene): the array fraction, NaN elsewhere."""
+    scene): the array fraction, NaN elsewhere. The direction solves have their own budget:
+    direction_population and direction_iterations (the reach solves' when None) and
+    direction_max_evaluations (DIRECTION_MAX_EVALUATIONS by default; None: the reach solves'
+    max_evaluations; 0: no cap); docs/workspace.md gives its validation. reach: a
+    complete reachability map of the same source, grid and options, reused instead of solving
+    the cells again (the result is the same)."""
     robot, _ = _build(source_of(robot_or_scene))
     dirs = globals()["directions"](directions)
     options = _options(robot, solver, params, seed, tolerance_mm, population, iterations, max_evaluations,
-                       1 if client is not None and threads == 0 else threads)
+                       1 if client is not None and threads == 0 else threads, skip_out_of_reach)
     atol = _finite_number(angle_tolerance_rad, "angle_tolerance_rad")
     if atol <= 0:
         raise GridError(f"angle_tolerance_rad must be positive (got {angle_tolerance_rad!r})")
     options["angle_tolerance_rad"] = atol
-    return _compute(robot_or_scene, spacing, counts, bounds, options, chunk_size, client, progress, dirs, max_cells)
+    for k, v in (("population", direction_population), ("iterations", direction_iterations),
+                 ("max_evaluations", direction_max_evaluations)):
+        options["direction_" + k] = _positive_int_or_none(v, "direction_" + k)
+    return _compute(robot_or_scene, spacing, counts, bounds, options, chunk_size, client, progress, dirs, max_cells,
+                    reach)
 
 
 def compare(design_a, design_b, spacing=None, counts=None, bounds=None, **kwargs):

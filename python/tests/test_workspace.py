@@ -96,15 +96,75 @@ def test_map_is_independent_of_chunks_and_threads(robot):
 
 
 def test_a_cell_equals_its_single_solve(robot):
-    m = ws.reachability(robot, counts=(5, 5, 6), **SMALL)
     solver = arcik.make_solver("pso_lm")
-    points = m.grid.points()
-    for j in (0, 63, 64, 100, 149):
-        seed = arcik.batch_seed(arcik.derive_seed(7, ws.STREAM_REACH, j // ws.BLOCK), j % ws.BLOCK)
-        r = solver.solve(arcik.IkProblem(robot, points[j]), seed=seed, population=8, iterations=10,
-                         tolerance_mm=1.0, stop_at_tolerance=True)
-        assert r.error_mm == m.error_mm.reshape(-1)[j]
-        assert np.array_equal(r.q, m.q.reshape(-1, robot.num_variables)[j])
+    for skip in (False, True):
+        m = ws.reachability(robot, counts=(5, 5, 6), skip_out_of_reach=skip, **SMALL)
+        points = m.grid.points()
+        solved = m.solved.reshape(-1)
+        assert solved.all() != skip  # the corners of the reach box are out of reach
+        checked = 0
+        for j in (0, 10, 63, 64, 70, 100, 149):
+            if not solved[j]:
+                continue
+            block = j // ws.BLOCK
+            rank = int(np.count_nonzero(solved[block * ws.BLOCK:j]))  # the m-th solved cell of its block
+            assert skip or rank == j % ws.BLOCK
+            seed = arcik.batch_seed(arcik.derive_seed(7, ws.STREAM_REACH, block), rank)
+            r = solver.solve(arcik.IkProblem(robot, points[j]), seed=seed, population=8, iterations=10,
+                             tolerance_mm=1.0, stop_at_tolerance=True)
+            assert r.error_mm == m.error_mm.reshape(-1)[j]
+            assert np.array_equal(r.q, m.q.reshape(-1, robot.num_variables)[j])
+            checked += 1
+        assert checked >= 4
+
+
+def extensible_robot():
+    return arcik.Robot([arcik.Section(length=90), arcik.Section(length=60, length_free=True, length_min=40,
+                                                                length_max=130), arcik.Section(length=70)],
+                       base=[20, -10, 5])
+
+
+@pytest.mark.parametrize("make", [arcik.dcm_s_cdcr, extensible_robot])
+def test_no_configuration_reaches_beyond_the_lower_bound(make):
+    robot = make()
+    assert robot.total_length == sum(s.length_max if s.length_free else s.length for s in robot.sections)
+    rng = np.random.default_rng(3)
+    q = rng.uniform(robot.lower_bounds, robot.upper_bounds, size=(200_000, robot.num_variables))
+    straight = np.clip(np.zeros(robot.num_variables), robot.lower_bounds, robot.upper_bounds)
+    q = np.vstack([q, robot.upper_bounds, straight])  # the longest configurations too
+    tips = arcik.tip_positions(robot, q)
+    bound = ws.reach_lower_bound(robot, tips)
+    assert np.all(bound <= 1e-9)  # every tip within the total length of the base
+    assert bound.max() > -0.05 * robot.total_length  # and the bound is nearly tight
+    # solves to far targets never beat it
+    targets = np.asarray(robot.base)[:3, 3] + rng.normal(size=(64, 3)) * robot.total_length
+    r = arcik.solve_batch(arcik.make_solver("pso_lm"), arcik.IkProblem(robot, targets[0]), targets, seed=2,
+                          population=10, iterations=20)
+    assert np.all(r.error_mm >= ws.reach_lower_bound(robot, targets) - 1e-9)
+
+
+@pytest.mark.parametrize("make", [arcik.dcm_s_cdcr, extensible_robot])
+def test_skipped_cells_agree_with_solving_them(make):
+    robot = make()
+    kw = dict(counts=(7, 6, 7), **SMALL)
+    skip = ws.reachability(robot, **kw)
+    full = ws.reachability(robot, skip_out_of_reach=False, **kw)
+    assert full.solved.all() and skip.meta["skip_out_of_reach"] and not full.meta["skip_out_of_reach"]
+    out = ~skip.solved
+    bound = ws.reach_lower_bound(robot, skip.grid.points()).reshape(skip.grid.shape)
+    assert 0 < np.count_nonzero(out) < out.size
+    assert np.all(bound[out] > 1.0) and np.all(bound[~out] <= 1.0 + ws.SKIP_MARGIN_MM)
+    # a skipped cell: unreachable, its error the bound (no more than any solve's error there), q NaN
+    assert not skip.reachable[out].any() and not full.reachable[out].any()
+    assert np.array_equal(skip.error_mm[out], bound[out])
+    assert np.all(full.error_mm[out] >= skip.error_mm[out] - 1e-9)
+    assert np.all(np.isnan(skip.q[out])) and not np.isnan(skip.q[~out]).any()
+    # the solved cells reach as much (their seeds differ: blocks hold fewer solved cells)
+    assert abs(int(np.count_nonzero(skip.reachable)) - int(np.count_nonzero(full.reachable))) <= \
+        0.1 * np.count_nonzero(full.reachable)
+    assert skip.summary()["solved_cells"] == int(np.count_nonzero(~out))
+    for chunk, threads in ((1, 1), (130, 2)):
+        assert ws.reachability(robot, chunk_size=chunk, threads=threads, **kw).equals(skip)
 
 
 def test_reachable_cells_are_reached_and_far_cells_are_not(robot):
@@ -130,7 +190,7 @@ def test_dexterity_fraction(robot):
     goals = [arcik.TipGoal.with_direction(target, v) for v in ws.directions(6)]
     r = arcik.solve_batch(solver, arcik.IkProblem(robot, target), goals, seed=arcik.derive_seed(7, ws.STREAM_DEX, j),
                           population=8, iterations=10, tolerance_mm=1.0, angle_tolerance_rad=0.2,
-                          stop_at_tolerance=True)
+                          max_evaluations=ws.DIRECTION_MAX_EVALUATIONS, stop_at_tolerance=True)
     ok = (r.error_mm <= 1.0) & (r.angle_error_rad <= 0.2)
     assert d.fraction.reshape(-1)[j] == np.count_nonzero(ok) / 6
     assert ws.dexterity(robot, counts=(4, 4, 5), directions=6, angle_tolerance_rad=0.2, chunk_size=1, threads=1,
@@ -139,14 +199,43 @@ def test_dexterity_fraction(robot):
     assert s["dexterous_volume_mm3"] == d.reachable_volume_mm3()
 
 
+def test_dexterity_reuses_a_reachability_map_and_has_its_own_budget(robot):
+    kw = dict(counts=(4, 4, 5), directions=6, angle_tolerance_rad=0.2, **SMALL)
+    d = ws.dexterity(robot, **kw)
+    reach = ws.reachability(robot, counts=(4, 4, 5), **SMALL)
+    again = ws.dexterity(robot, reach=reach, **kw)
+    assert again.equals(d) and again.meta["reused_reach"] and not d.meta["reused_reach"]
+    with pytest.raises(ws.GridError, match="reach: a complete reachability map"):
+        ws.dexterity(robot, reach=ws.reachability(robot, counts=(4, 4, 5), **dict(SMALL, seed=8)), **kw)
+    with pytest.raises(ws.GridError, match="reach: a complete"):
+        ws.dexterity(robot, reach=reach, **dict(kw, counts=(4, 4, 4)))
+    # the direction budget: a cap of 30 evaluations (the cell by hand), or the reach budget
+    cheap = ws.dexterity(robot, direction_max_evaluations=30, reach=reach, **kw)
+    assert cheap.meta["direction_max_evaluations"] == 30 and d.meta["direction_max_evaluations"] == 2000
+    j = int(np.flatnonzero(d.reachable.reshape(-1))[0])
+    target = d.grid.points()[j]
+    r = arcik.solve_batch(arcik.make_solver("pso_lm"), arcik.IkProblem(robot, target),
+                          [arcik.TipGoal.with_direction(target, v) for v in ws.directions(6)],
+                          seed=arcik.derive_seed(7, ws.STREAM_DEX, j), population=8, iterations=10, tolerance_mm=1.0,
+                          angle_tolerance_rad=0.2, max_evaluations=30, stop_at_tolerance=True)
+    assert np.all(r.evaluations <= 30 + 20)  # the cap (a polish may finish its step)
+    ok = (r.error_mm <= 1.0) & (r.angle_error_rad <= 0.2)
+    assert cheap.fraction.reshape(-1)[j] == np.count_nonzero(ok) / 6
+    with pytest.raises(ws.GridError, match="direction_iterations"):
+        ws.dexterity(robot, direction_iterations=-1, **kw)
+
+
 def test_scene_map_has_collision_arrays():
     scene = str(SOURCE_DIR / "scenes" / "paper_confined.yaml")
     m = ws.reachability(scene, counts=(4, 4, 4), **SMALL)
     assert m.in_scene and m.clearance_mm.shape == (4, 4, 4)
     loaded = arcik.load_scene(scene)
     checker = arcik.CollisionChecker(loaded.robot, arcik.CollisionWorld(loaded.obstacles), loaded.collision)
+    solved = m.solved.reshape(-1)
+    assert 0 < np.count_nonzero(solved) < solved.size
     flat_q = m.q.reshape(-1, loaded.robot.num_variables)
-    assert np.array_equal(checker.clearances(flat_q), m.clearance_mm.reshape(-1))
+    assert np.array_equal(checker.clearances(flat_q[solved]), m.clearance_mm.reshape(-1)[solved])
+    assert np.all(np.isnan(m.clearance_mm.reshape(-1)[~solved]))
     assert np.array_equal(m.collision_free, m.reachable & (m.clearance_mm > 0))
     assert ws.reachability(arcik.load_scene(scene), counts=(4, 4, 4), chunk_size=1, **SMALL).equals(m)
 
