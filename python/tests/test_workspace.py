@@ -131,7 +131,7 @@ def test_no_configuration_reaches_beyond_the_lower_bound(make):
     rng = np.random.default_rng(3)
     q = rng.uniform(robot.lower_bounds, robot.upper_bounds, size=(200_000, robot.num_variables))
     straight = np.clip(np.zeros(robot.num_variables), robot.lower_bounds, robot.upper_bounds)
-    q = np.vstack([q, robot.upper_bounds, straight])  # the longest configurations too
+    q = np.vstack([q, robot.lower_bounds, robot.upper_bounds, straight])  # and the corners of the bounds
     tips = arcik.tip_positions(robot, q)
     bound = ws.reach_lower_bound(robot, tips)
     assert np.all(bound <= 1e-9)  # every tip within the total length of the base
