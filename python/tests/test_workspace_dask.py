@@ -50,6 +50,10 @@ def test_dexterity_on_two_workers(client, robot_module):
     kw = dict(counts=(4, 4, 5), directions=6, angle_tolerance_rad=0.2, population=8, iterations=10, seed=3)
     local = ws.dexterity(robot_module, progress=False, **kw)
     assert ws.dexterity(robot_module, client=client, chunk_size=64, progress=False, **kw).equals(local)
+    reach = ws.reachability(robot_module, progress=False, **{k: v for k, v in kw.items()
+                                                              if k not in ("directions", "angle_tolerance_rad")})
+    again = ws.dexterity(robot_module, client=client, chunk_size=64, progress=False, reach=reach, **kw)
+    assert again.equals(local) and again.meta["reused_reach"]  # the chunks of reach travel with the tasks
 
 
 def test_a_killed_worker_loses_nothing(robot_module, reference):
