@@ -244,11 +244,11 @@ def _direction_budget(options):
     return budget
 
 
-def run_chunk(source, grid_spec, start, stop, options, reach=None):
+def run_chunk(source, grid_spec, start, stop, options, reach=None, within=None):
     """Cells start..stop (start a multiple of BLOCK) of a map: a pure function of its arguments,
     the unit of work of a Dask task. Returns a dict of arrays. reach: the chunk's arrays of a
     reachability map computed with the same options (a dexterity map then only adds the
-    direction solves)."""
+    direction solves). within: the chunk's cells to solve (bool), the others are not solved."""
     robot, checker = _build(source)
     grid = Grid(grid_spec["x"], grid_spec["y"], grid_spec["z"], grid_spec["step"])
     solver = arcik.make_solver(options["solver"], **options.get("params", {}))
@@ -262,7 +262,7 @@ def run_chunk(source, grid_spec, start, stop, options, reach=None):
     if reach is not None:
         out = {k: np.asarray(v).copy() for k, v in reach.items()}
     else:
-        out = _reach_chunk(robot, checker, solver, problem, points, start, stop, options)
+        out = _reach_chunk(robot, checker, solver, problem, points, start, stop, options, within)
     dirs = options.get("directions")
     if dirs is not None:
         dirs = np.asarray(dirs)
@@ -285,15 +285,17 @@ def run_chunk(source, grid_spec, start, stop, options, reach=None):
     return out
 
 
-def _reach_chunk(robot, checker, solver, problem, points, start, stop, options):
+def _reach_chunk(robot, checker, solver, problem, points, start, stop, options, within=None):
     """The reachability arrays of cells start..stop. The solved cells of seed block b (all of them,
-    or those not provably out of reach) are one solve_batch with the seed
-    derive_seed(seed, STREAM_REACH, b)."""
+    or those not provably out of reach, and of those the ones within) are one solve_batch with
+    the seed derive_seed(seed, STREAM_REACH, b)."""
     tol = options["tolerance_mm"]
     count = stop - start
     bound = reach_lower_bound(robot, points)
     solved = ~(bound > tol + SKIP_MARGIN_MM) if options.get("skip_out_of_reach", True) else np.ones(count, bool)
     error = np.where(solved, np.nan, bound)  # a skipped cell's error: the lower bound
+    if within is not None:
+        solved &= np.asarray(within, dtype=bool)  # and NaN outside within (no bound known)
     q = np.full((count, robot.num_variables), np.nan)
     budget = _budget(options)
     for b in range(start, stop, BLOCK):
@@ -542,11 +544,11 @@ def _options(robot, solver, params, seed, tolerance_mm, population, iterations, 
 
 # The options a reachability map depends on (a dexterity map may reuse a map computed with the same).
 _REACH_KEYS = ("solver", "params", "seed", "tolerance_mm", "population", "iterations", "max_evaluations",
-               "skip_out_of_reach")
+               "skip_out_of_reach", "within")
 
 
 def _reach_key(source, grid, options):
-    text = json.dumps([source, grid.spec(), {k: options[k] for k in _REACH_KEYS}], sort_keys=True)
+    text = json.dumps([source, grid.spec(), {k: options.get(k) for k in _REACH_KEYS}], sort_keys=True)
     return hashlib.sha256(text.encode()).hexdigest()[:32]
 
 
@@ -593,10 +595,18 @@ class _Progress:
 
 
 def _compute(robot_or_scene, spacing, counts, bounds, options, chunk_size, client, progress, dirs, max_cells,
-             reach=None):
+             reach=None, within=None):
     source = source_of(robot_or_scene)
     robot, checker = _build(source)
     grid = make_grid(robot, spacing=spacing, counts=counts, bounds=bounds, max_cells=max_cells)
+    if within is not None:
+        if within.partial or within.grid.shape != grid.shape or not all(
+                np.array_equal(u, v) for u, v in zip((within.x, within.y, within.z), (grid.x, grid.y, grid.z))):
+            raise GridError("within: a complete map on the same grid is needed")
+        inside = np.asarray(within.reachable, dtype=bool).reshape(-1)
+        options = dict(options, within=hashlib.sha256(inside.tobytes()).hexdigest()[:32])
+    if reach is not None and within is None and reach.meta.get("within") is not None:
+        options = dict(options, within=reach.meta["within"])  # a dexterity map of a map solved within another
     key = _reach_key(source, grid, options)
     if reach is not None:
         if reach.partial or reach.meta.get("reach_key") != key:
@@ -624,6 +634,9 @@ def _compute(robot_or_scene, spacing, counts, bounds, options, chunk_size, clien
     def given(a, b):
         return None if flat is None else {k: v[a:b] for k, v in flat.items()}
 
+    def mask(a, b):
+        return None if within is None else inside[a:b]
+
     def store(a, b, out):
         for k in names:
             arrays[k][a:b] = out[k]
@@ -636,12 +649,12 @@ def _compute(robot_or_scene, spacing, counts, bounds, options, chunk_size, clien
     try:
         if client is None:
             for a, b in chunks:
-                store(a, b, run_chunk(source, spec, a, b, options, given(a, b)))
+                store(a, b, run_chunk(source, spec, a, b, options, given(a, b), mask(a, b)))
         else:
             from dask.distributed import as_completed
             from dask.base import tokenize
             token = tokenize(source, spec, options, reach is not None)
-            futures = [client.submit(run_chunk, source, spec, a, b, options, given(a, b),
+            futures = [client.submit(run_chunk, source, spec, a, b, options, given(a, b), mask(a, b),
                                      key=f"arcik-ws-{token}-{a}", retries=3) for a, b in chunks]
             where = {f.key: ab for f, ab in zip(futures, chunks)}
             for f in as_completed(futures):
@@ -657,7 +670,7 @@ def _compute(robot_or_scene, spacing, counts, bounds, options, chunk_size, clien
             "solver": options["solver"], "params": options["params"], "seed": options["seed"],
             "tolerance_mm": options["tolerance_mm"], "population": options["population"],
             "iterations": options["iterations"], "max_evaluations": options["max_evaluations"],
-            "skip_out_of_reach": options["skip_out_of_reach"], "reach_key": key,
+            "skip_out_of_reach": options["skip_out_of_reach"], "within": options.get("within"), "reach_key": key,
             "chunk_size": chunks[0][1] - chunks[0][0] if chunks else 0, "seconds": time.monotonic() - t0,
             "cpu_seconds": time.process_time() - cpu0,
             "workers": len(client.scheduler_info()["workers"]) if client is not None else 0}
@@ -675,7 +688,7 @@ def _compute(robot_or_scene, spacing, counts, bounds, options, chunk_size, clien
 def reachability(robot_or_scene, spacing=None, counts=None, bounds=None, tolerance_mm=1.0, solver="pso_lm",
                  params=None, seed=1, chunk_size=DEFAULT_CHUNK, client=None, progress=True, threads=0,
                  population=None, iterations=None, max_evaluations=None, max_cells=MAX_CELLS,
-                 skip_out_of_reach=True):
+                 skip_out_of_reach=True, within=None):
     """The reachability map of a robot (Robot, preset name) or a scene (Scene, path): position IK
     at every grid cell; reachable where the best error is within tolerance_mm; in a scene with
     the scene's collision penalty, collision_free where also clearance_mm > 0. client: a
@@ -683,11 +696,15 @@ def reachability(robot_or_scene, spacing=None, counts=None, bounds=None, toleran
     progress: a tqdm bar (or a line) on stderr, False for none, or a callable(done, total).
     skip_out_of_reach: cells farther from the base than the robot's total length plus the
     tolerance are not solved (solved false, error_mm the lower bound reach_lower_bound, q NaN).
+    within: a complete map on the same grid (e.g. the free-space map of a scene's robot); only
+    its reachable cells are solved (the others: solved false, error_mm and q NaN). Not a proof:
+    a cell the within map missed is not tried (docs/workspace.md gives the measured difference).
     Ctrl-C returns the cells done so far, marked partial (complete says which)."""
     robot, _ = _build(source_of(robot_or_scene))
     options = _options(robot, solver, params, seed, tolerance_mm, population, iterations, max_evaluations,
                        1 if client is not None and threads == 0 else threads, skip_out_of_reach)
-    return _compute(robot_or_scene, spacing, counts, bounds, options, chunk_size, client, progress, None, max_cells)
+    return _compute(robot_or_scene, spacing, counts, bounds, options, chunk_size, client, progress, None, max_cells,
+                    within=within)
 
 
 def _positive_int_or_none(value, what):

@@ -11,6 +11,7 @@ running map with the cells done, saves it marked partial and stops. Pauses (SIGS
 only lengthen the wall time; the CPU time does not count them.
 Usage: PYTHONPATH=build/python /usr/bin/python3 python/bench/workspace_maps.py [--spacing 10]
 [--threads 2] [--out DIR] [--figures DIR] [--only free_reach free_dex confined_reach confined_dex]
+[--within-free] (the confined map solved only within the free-space one, docs/workspace.md "Budgets")
 """
 import argparse
 import json
@@ -36,6 +37,8 @@ def main():
     ap.add_argument("--figures", default=None, help="figure folder (default: --out)")
     ap.add_argument("--only", nargs="+", choices=MAPS, default=list(MAPS))
     ap.add_argument("--log", help="a progress line per chunk appended here (default: stderr)")
+    ap.add_argument("--within-free", action="store_true",
+                    help="solve the confined map only within the free-space map (reachability(within=...))")
     a = ap.parse_args()
     figures = a.figures or a.out
     os.makedirs(a.out, exist_ok=True)
@@ -64,7 +67,10 @@ def main():
         source = "dcm_s_cdcr" if where == "free" else scene
         cpu0 = time.process_time()
         if name.endswith("reach"):
-            m = ws.reachability(source, progress=progress(name), **kw)
+            within = None
+            if where == "confined" and a.within_free:
+                within = reach["free"] if "free" in reach else ws.load_map(os.path.join(a.out, "free_reach.npz"))
+            m = ws.reachability(source, progress=progress(name), within=within, **kw)
             reach[where] = m
         else:
             base = reach.get(where)
@@ -82,6 +88,7 @@ def main():
                        "partial": m.partial, "wall_s": m.meta["seconds"], "cpu_s": cpu, "threads": a.threads,
                        "cells_per_s": s["complete_cells"] / m.meta["seconds"], "direction_solves": solves,
                        "solved_cells": s.get("solved_cells"), "reachable_cells": s["reachable_cells"],
+                       "within": m.meta.get("within"),
                        "reachable_volume_L": s["reachable_volume_mm3"] / 1e6,
                        "collision_free_volume_L": (s["collision_free_volume_mm3"] / 1e6 if m.in_scene else None),
                        "mean_fraction": s.get("mean_fraction"),

@@ -272,3 +272,29 @@ def test_files_and_figures(robot, tmp_path):
         d.save_npz(tmp_path / "dir.npz")
     with pytest.raises(OSError, match="not a regular file"):
         d.save_summary("/dev/null")
+
+
+def test_a_scene_map_within_the_free_space_map():
+    scene = str(SOURCE_DIR / "scenes" / "paper_confined.yaml")
+    robot = arcik.load_scene(scene).robot
+    kw = dict(counts=(5, 4, 5), **SMALL)
+    free = ws.reachability(robot, **kw)
+    m = ws.reachability(scene, within=free, **kw)
+    inside = free.reachable
+    assert 0 < np.count_nonzero(inside) < inside.size
+    assert np.array_equal(m.solved, inside)  # in reach wherever free space reached
+    bound = ws.reach_lower_bound(robot, m.grid.points()).reshape(m.grid.shape)
+    far = bound > 1.0
+    assert np.array_equal(m.error_mm[far], bound[far])  # out of reach: the bound, as without within
+    assert np.all(np.isnan(m.error_mm[~inside & ~far])) and np.all(np.isnan(m.q[~inside]))
+    assert np.any(~inside & ~far)
+    assert not m.collision_free[~inside].any() and np.all(np.isnan(m.clearance_mm[~inside]))
+    assert m.meta["within"] is not None and ws.reachability(scene, **kw).meta["within"] is None
+    assert ws.reachability(scene, within=free, chunk_size=1, threads=1, **kw).equals(m)
+    # a dexterity map of it reuses it
+    dkw = dict(kw, directions=4, angle_tolerance_rad=0.3)
+    d = ws.dexterity(scene, reach=m, **dkw)
+    assert np.array_equal(d.collision_free, m.collision_free) and d.meta["within"] == m.meta["within"]
+    assert np.all(np.isnan(d.fraction[~m.collision_free]))
+    with pytest.raises(ws.GridError, match="within: a complete map on the same grid"):
+        ws.reachability(scene, within=ws.reachability(robot, **dict(kw, counts=(5, 4, 4))), **kw)
