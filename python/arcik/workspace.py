@@ -433,8 +433,11 @@ class WorkspaceMap:
 
         value = value or ("fraction" if hasattr(self, "fraction") else "error_mm")
         data = getattr(self, value).astype(np.float64)
+        cap = 10 * self.meta["tolerance_mm"]
         if value == "error_mm":
-            data = np.minimum(data, 10 * self.meta["tolerance_mm"])
+            data = np.minimum(data, cap)
+            if hasattr(self, "solved"):
+                data[~self.solved & self.complete] = cap  # not solved: out of reach (or outside within)
         centre = [float(a[len(a) // 2]) for a in (self.x, self.y, self.z)]
         planes = centre if planes is None else [centre[i] if p is None else p for i, p in enumerate(planes)]
         idx = [int(np.argmin(np.abs(a - p))) for a, p in zip((self.x, self.y, self.z), planes)]
@@ -455,7 +458,7 @@ class WorkspaceMap:
             ax.set_ylabel(f"{v} (mm)")
             ax.set_title(title)
         fig.colorbar(im, ax=axes, shrink=0.85, label="fraction of directions" if value == "fraction" else
-                     "best position error (mm)")
+                     f"best position error (mm, capped at {cap:g})")
         fig.suptitle(self._title())
         _atomic_figure(fig, path)
         plt.close(fig)
