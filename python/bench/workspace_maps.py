@@ -16,6 +16,7 @@ Usage: PYTHONPATH=build/python /usr/bin/python3 python/bench/workspace_maps.py [
 import argparse
 import json
 import os
+import signal
 import sys
 import time
 
@@ -28,6 +29,9 @@ MAPS = ("free_reach", "free_dex", "confined_reach", "confined_dex")
 
 
 def main():
+    # A job started in the background by a non-interactive shell inherits SIGINT ignored; this
+    # program is meant to be stopped by it (a partial map saved), so it restores Python's handler.
+    signal.signal(signal.SIGINT, signal.default_int_handler)
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--spacing", type=float, default=10.0)
     ap.add_argument("--threads", type=int, default=2)
