@@ -212,6 +212,16 @@ def test_dexterity_reuses_a_reachability_map_and_has_its_own_budget(robot):
     # the direction budget: a cap of 30 evaluations (the cell by hand), or the reach budget
     cheap = ws.dexterity(robot, direction_max_evaluations=30, reach=reach, **kw)
     assert cheap.meta["direction_max_evaluations"] == 30 and d.meta["direction_max_evaluations"] == 2000
+    # a capped direction solve is the uncapped one cut short: the capped map never reaches more
+    wide = dict(counts=(4, 4, 5), directions=26, angle_tolerance_rad=0.5, population=16, iterations=30,
+                progress=False, seed=7)
+    base = ws.reachability(robot, counts=(4, 4, 5), population=16, iterations=30, progress=False, seed=7)
+    full = ws.dexterity(robot, direction_max_evaluations=0, reach=base, **wide)
+    capped = ws.dexterity(robot, direction_max_evaluations=150, reach=base, **wide)
+    usable = np.isfinite(full.fraction)
+    assert np.array_equal(usable, np.isfinite(capped.fraction)) and usable.any()
+    assert np.all(capped.fraction[usable] <= full.fraction[usable])
+    assert 0 < capped.fraction[usable].sum() < full.fraction[usable].sum()
     j = int(np.flatnonzero(d.reachable.reshape(-1))[0])
     target = d.grid.points()[j]
     r = arcik.solve_batch(arcik.make_solver("pso_lm"), arcik.IkProblem(robot, target),
