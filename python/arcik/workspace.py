@@ -324,10 +324,11 @@ def _reach_chunk(robot, checker, solver, problem, points, start, stop, options, 
 
 class WorkspaceMap:
     """A computed map: the grid axes x, y, z (mm) and per-cell arrays of shape (nx, ny, nz):
-    reachable, error_mm, q (nx, ny, nz, n), solved (false where the cell is provably out of reach
-    and was not solved: error_mm is then that lower bound and q NaN); in a scene collision_free
-    and clearance_mm (NaN where not solved); in a dexterity map fraction (NaN where not reached).
-    complete marks the cells computed (all of them unless partial, after Ctrl-C)."""
+    reachable, error_mm, q (nx, ny, nz, n), solved (false where the cell was not solved: provably
+    out of reach, error_mm then that lower bound, or outside within, error_mm NaN; q NaN); in a
+    scene collision_free and clearance_mm (NaN where not solved); in a dexterity map fraction
+    (NaN where not reached). complete marks the cells computed (all of them unless partial,
+    after Ctrl-C)."""
 
     def __init__(self, grid, arrays, complete, meta):
         self.grid = grid
@@ -710,9 +711,9 @@ def reachability(robot_or_scene, spacing=None, counts=None, bounds=None, toleran
                     within=within)
 
 
-def _positive_int_or_none(value, what):
-    if value is not None and (isinstance(value, bool) or int(value) != value or value < 0):
-        raise GridError(f"{what} must be a non-negative integer or None (got {value!r})")
+def _count_or_none(value, what, least):
+    if value is not None and (isinstance(value, bool) or int(value) != value or value < least):
+        raise GridError(f"{what} must be an integer >= {least} or None (got {value!r})")
     return None if value is None else int(value)
 
 
@@ -738,9 +739,9 @@ def dexterity(robot_or_scene, spacing=None, counts=None, bounds=None, directions
     if atol <= 0:
         raise GridError(f"angle_tolerance_rad must be positive (got {angle_tolerance_rad!r})")
     options["angle_tolerance_rad"] = atol
-    for k, v in (("population", direction_population), ("iterations", direction_iterations),
-                 ("max_evaluations", direction_max_evaluations)):
-        options["direction_" + k] = _positive_int_or_none(v, "direction_" + k)
+    for k, v, least in (("population", direction_population, 1), ("iterations", direction_iterations, 1),
+                        ("max_evaluations", direction_max_evaluations, 0)):
+        options["direction_" + k] = _count_or_none(v, "direction_" + k, least)
     return _compute(robot_or_scene, spacing, counts, bounds, options, chunk_size, client, progress, dirs, max_cells,
                     reach)
 

@@ -232,7 +232,7 @@ def test_dexterity_reuses_a_reachability_map_and_has_its_own_budget(robot):
     ok = (r.error_mm <= 1.0) & (r.angle_error_rad <= 0.2)
     assert cheap.fraction.reshape(-1)[j] == np.count_nonzero(ok) / 6
     with pytest.raises(ws.GridError, match="direction_iterations"):
-        ws.dexterity(robot, direction_iterations=-1, **kw)
+        ws.dexterity(robot, direction_iterations=0, **kw)
 
 
 def test_scene_map_has_collision_arrays():
