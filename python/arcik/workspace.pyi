@@ -23,6 +23,8 @@ STREAM_REACH: int
 STREAM_DEX: int
 MAX_CELLS: int
 DEFAULT_CHUNK: int
+DIRECTION_MAX_EVALUATIONS: int
+SKIP_MARGIN_MM: float
 
 class GridError(ValueError): ...
 
@@ -50,8 +52,10 @@ def reach_bounds(robot: Robot) -> Array: ...
 def make_grid(robot: Robot, spacing: Spacing = ..., counts: Counts = ..., bounds: Bounds = ...,
               max_cells: float = ...) -> Grid: ...
 def directions(n: int = ...) -> Array: ...
+def reach_lower_bound(robot: Robot, points: npt.ArrayLike) -> Array: ...
 def run_chunk(source: Dict[str, Any], grid_spec: Dict[str, Any], start: int, stop: int,
-              options: Dict[str, Any]) -> Dict[str, npt.NDArray[Any]]: ...
+              options: Dict[str, Any], reach: Optional[Dict[str, npt.NDArray[Any]]] = ...,
+              within: Optional[Mask] = ...) -> Dict[str, npt.NDArray[Any]]: ...
 
 class WorkspaceMap:
     grid: Grid
@@ -59,6 +63,7 @@ class WorkspaceMap:
     y: Array
     z: Array
     reachable: Mask
+    solved: Mask
     error_mm: Array
     q: Array
     collision_free: Mask
@@ -92,12 +97,15 @@ def reachability(robot_or_scene: Design, spacing: Spacing = ..., counts: Counts 
                  tolerance_mm: float = ..., solver: str = ..., params: Optional[Dict[str, Any]] = ..., seed: int = ...,
                  chunk_size: int = ..., client: Any = ..., progress: Progress = ..., threads: int = ...,
                  population: Optional[int] = ..., iterations: Optional[int] = ..., max_evaluations: Optional[int] = ...,
-                 max_cells: float = ...) -> WorkspaceMap: ...
+                 max_cells: float = ..., skip_out_of_reach: bool = ...,
+                 within: Optional["WorkspaceMap"] = ...) -> WorkspaceMap: ...
 def dexterity(robot_or_scene: Design, spacing: Spacing = ..., counts: Counts = ..., bounds: Bounds = ...,
               directions: int = ..., angle_tolerance_rad: float = ..., tolerance_mm: float = ..., solver: str = ...,
               params: Optional[Dict[str, Any]] = ..., seed: int = ..., chunk_size: int = ..., client: Any = ...,
               progress: Progress = ..., threads: int = ..., population: Optional[int] = ...,
               iterations: Optional[int] = ..., max_evaluations: Optional[int] = ...,
-              max_cells: float = ...) -> WorkspaceMap: ...
+              max_cells: float = ..., skip_out_of_reach: bool = ..., direction_population: Optional[int] = ...,
+              direction_iterations: Optional[int] = ..., direction_max_evaluations: Optional[int] = ...,
+              reach: Optional["WorkspaceMap"] = ...) -> WorkspaceMap: ...
 def compare(design_a: Design, design_b: Design, spacing: Spacing = ..., counts: Counts = ..., bounds: Bounds = ...,
             **kwargs: Any) -> Dict[str, Any]: ...
