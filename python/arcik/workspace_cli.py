@@ -28,6 +28,12 @@ def parser() -> argparse.ArgumentParser:
                    help="also the dexterity map over N tip directions (26: the cube's; else a Fibonacci sphere)")
     p.add_argument("--angle-tolerance", type=float, default=0.05, metavar="RAD",
                    help="direction tolerance of the dexterity map (default 0.05)")
+    p.add_argument("--direction-max-evaluations", type=int, metavar="E",
+                   help="cap of each direction solve (default 2000; 0: the solver's whole budget), "
+                        "docs/workspace.md 'Budgets'")
+    p.add_argument("--no-skip", action="store_true",
+                   help="solve the cells beyond the robot's reach too (by default they are marked unreachable "
+                        "with their distance bound, unsolved)")
     p.add_argument("--threshold", type=float, default=0.5, help="dexterous volume: fraction at least this")
     p.add_argument("--solver", default="pso_lm")
     p.add_argument("--population", type=int)
@@ -146,6 +152,11 @@ def main(argv: Optional[Sequence[str]] = None) -> int:
                 raise ws.GridError(f"--{name} takes one or three values (got {len(v)})")
         if args.max_points < 1:
             raise ws.GridError(f"--max-points must be at least 1 (got {args.max_points})")
+        if args.direction_max_evaluations is not None:
+            if args.direction_max_evaluations < 0:
+                raise ws.GridError(f"--direction-max-evaluations must be at least 0 (got {args.direction_max_evaluations})")
+            if args.dexterity is None:
+                raise ws.GridError("--direction-max-evaluations caps the direction solves: it needs --dexterity N")
         spacing = None if args.spacing is None else (args.spacing[0] if len(args.spacing) == 1 else args.spacing)
         counts = None if args.counts is None else (args.counts[0] if len(args.counts) == 1 else args.counts)
         bounds = None if args.bounds is None else [args.bounds[:3], args.bounds[3:]]
@@ -167,7 +178,7 @@ def main(argv: Optional[Sequence[str]] = None) -> int:
     kwargs = dict(spacing=spacing, counts=counts, bounds=bounds, tolerance_mm=args.tolerance, solver=args.solver,
                   seed=args.seed, chunk_size=args.chunk_size, threads=args.threads, population=args.population,
                   iterations=args.iterations, max_evaluations=args.max_evaluations, max_cells=args.max_cells,
-                  progress=not args.no_progress)
+                  progress=not args.no_progress, skip_out_of_reach=not args.no_skip)
     cluster = client = None
     try:
         if args.workers is not None or args.scheduler is not None:
@@ -182,8 +193,9 @@ def main(argv: Optional[Sequence[str]] = None) -> int:
             ma = ws.reachability(design_a, client=client, **kwargs)
             mb = None if ma.partial else ws.reachability(design_b, client=client, **kwargs)
         elif args.dexterity is not None:
+            cap = ws.DIRECTION_MAX_EVALUATIONS if args.direction_max_evaluations is None else args.direction_max_evaluations
             m = ws.dexterity(source, directions=args.dexterity, angle_tolerance_rad=args.angle_tolerance,
-                             client=client, **kwargs)
+                             direction_max_evaluations=cap, client=client, **kwargs)
         else:
             m = ws.reachability(source, client=client, **kwargs)
     except (ws.GridError, arcik.Error, OSError, ValueError) as e:

@@ -71,6 +71,8 @@ def test_dexterity_in_a_scene_on_two_workers(tmp_path):
     (["--spacing", "50", "--compare-bending", "1", "--html", "m.html"], "show one map"),
     (["--spacing", "50", "--compare", "no_such_robot"], "neither a preset"),
     (["--spacing", "0", "--compare-bending", "1"], "spacing must be positive"),
+    (["--spacing", "50", "--dexterity", "6", "--direction-max-evaluations", "-1"], "at least 0"),
+    (["--spacing", "50", "--direction-max-evaluations", "100"], "needs --dexterity"),
 ])
 def test_bad_arguments_exit_2_with_one_line(tmp_path, args, message):
     out = tmp_path / "m.npz"
@@ -191,3 +193,21 @@ def test_maps_on_two_grids_are_not_compared(robot):
         wc.from_maps(a, b)
     c = wc.from_maps(a, a)
     assert c["only_a_mm3"] == c["only_b_mm3"] == 0 and c["both_mm3"] == a.reachable_volume_mm3()
+
+
+def test_no_skip_and_the_direction_cap(tmp_path, robot):
+    # --no-skip solves every cell, the cells beyond the reach included (none of them reachable);
+    # --direction-max-evaluations is the API's direction_max_evaluations.
+    r = run("dcm_s_cdcr", "--counts", "4", "--no-skip", "--out", str(tmp_path / "all.npz"), *SMALL)
+    assert r.returncode == 0, r.stderr
+    m = ws.load_map(tmp_path / "all.npz")
+    assert m.solved.all() and m.equals(ws.reachability(robot, counts=4, population=8, iterations=10, seed=5,
+                                                       progress=False, skip_out_of_reach=False))
+    far = ws.reach_lower_bound(robot, m.grid.points()).reshape(m.grid.shape) > 1.0
+    assert far.any() and not m.reachable[far].any()
+    args = ["dcm_s_cdcr", "--counts", "4", "--dexterity", "6", "--angle-tolerance", "0.3", *SMALL]
+    r = run(*args, "--direction-max-evaluations", "300", "--out", str(tmp_path / "capped.npz"))
+    assert r.returncode == 0, r.stderr
+    capped = ws.load_map(tmp_path / "capped.npz")
+    assert capped.equals(ws.dexterity(robot, counts=4, directions=6, angle_tolerance_rad=0.3, population=8,
+                                      iterations=10, seed=5, progress=False, direction_max_evaluations=300))
