@@ -229,18 +229,18 @@ def reach_lower_bound(robot, points):
 SKIP_MARGIN_MM = 1e-6
 
 
-def _budget(options, prefix=""):
-    return {k: options[prefix + k] for k in ("population", "iterations", "max_evaluations")
-            if options.get(prefix + k) is not None}
+_BUDGET_KEYS = ("population", "iterations", "max_evaluations")
+
+
+def _budget(options):
+    return {k: options[k] for k in _BUDGET_KEYS if options.get(k) is not None}
 
 
 def _direction_budget(options):
     """The direction solves' budget: direction_population and direction_iterations, or the reach
     solves' when None; direction_max_evaluations, or max_evaluations when None (0: no cap)."""
     budget = _budget(options)
-    for k in ("population", "iterations", "max_evaluations"):
-        if options.get("direction_" + k) is not None:
-            budget[k] = options["direction_" + k]
+    budget.update({k: options["direction_" + k] for k in _BUDGET_KEYS if options.get("direction_" + k) is not None})
     return budget
 
 
