@@ -242,7 +242,7 @@ class BatchResult:
     def results(self) -> List[SolveResult]: ...
 
 def solve_batch(solver: Solver, problem: IkProblem, targets: Union[Matrix, Sequence[TipGoal]], *, threads: int = ...,
-                seed: int = ..., population: int = ..., iterations: int = ..., tolerance_mm: float = ...,
+                seeds: Optional[Sequence[int]] = ..., seed: int = ..., population: int = ..., iterations: int = ..., tolerance_mm: float = ...,
                 angle_tolerance_rad: float = ..., max_evaluations: int = ..., time_limit_ms: float = ...,
                 stop_at_tolerance: bool = ..., initial_guess: Optional[ArrayLike] = ...,
                 stop: Optional[StopToken] = ...) -> BatchResult: ...

@@ -270,17 +270,24 @@ def run_chunk(source, grid_spec, start, stop, options, reach=None, within=None):
         budget = _direction_budget(options)
         fraction = np.full(count, np.nan)
         usable = out["collision_free"] if checker is not None else out["reachable"]
-        for c in np.flatnonzero(usable):
-            goals = [arcik.TipGoal.with_direction(points[c], d) for d in dirs]
-            r = arcik.solve_batch(solver, problem, goals, threads=threads,
-                                  seed=arcik.derive_seed(options["seed"], STREAM_DEX, start + int(c)),
+        cells = np.flatnonzero(usable)
+        if cells.size:
+            # Direction i of cell c has the seed batch_seed(derive_seed(seed, STREAM_DEX, c), i), the
+            # seed a batch of that cell alone would give it; all cells are one batch, so that no
+            # thread waits for the slowest direction of a cell.
+            goals, seeds = [], []
+            for c in cells:
+                cell_seed = arcik.derive_seed(options["seed"], STREAM_DEX, start + int(c))
+                goals.extend(arcik.TipGoal.with_direction(points[c], d) for d in dirs)
+                seeds.extend(arcik.batch_seed(cell_seed, i) for i in range(len(dirs)))
+            r = arcik.solve_batch(solver, problem, goals, threads=threads, seeds=seeds,
                                   tolerance_mm=tol, angle_tolerance_rad=angle_tol, stop_at_tolerance=True, **budget)
             if r.interrupted:
                 raise KeyboardInterrupt
             ok = (r.error_mm <= tol) & (r.angle_error_rad <= angle_tol)
             if checker is not None:
                 ok &= checker.clearances(r.q) > 0
-            fraction[c] = float(np.count_nonzero(ok)) / len(dirs)
+            fraction[cells] = np.count_nonzero(ok.reshape(cells.size, len(dirs)), axis=1) / len(dirs)
         out["fraction"] = fraction
     return out
 

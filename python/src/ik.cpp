@@ -337,14 +337,28 @@ void bindIk(py::module_& m) {
       });
 
   m.def("solve_batch",
-        [](const PySolver& s, const IkProblem& problem, const py::object& targets, int threads, ARCIK_OPTION_PARAMS) {
+        [](const PySolver& s, const IkProblem& problem, const py::object& targets, int threads, const py::object& seeds,
+           ARCIK_OPTION_PARAMS) {
           const OptionArgs a = ARCIK_OPTION_VALUES;
           std::shared_ptr<StopToken> own;
           std::atomic<bool>& flag = stopFlag(a.stop, own);
           const SolveOptions o = solveOptions(problem.robot(), a, flag);
           BatchResult b;
           b.variables = problem.robot().numVariables();
-          if (py::isinstance<py::list>(targets) && py::len(targets) > 0 && py::isinstance<TipGoal>(targets.cast<py::list>()[0])) {
+          const bool goal_list =
+              py::isinstance<py::list>(targets) && py::len(targets) > 0 && py::isinstance<TipGoal>(targets.cast<py::list>()[0]);
+          if (!seeds.is_none()) {
+            if (!goal_list && !(py::isinstance<py::list>(targets) && py::len(targets) == 0))
+              throw ParameterError("seeds", "is only taken with targets given as a list of TipGoals");
+            std::vector<std::uint64_t> each;
+            try {
+              each = seeds.cast<std::vector<std::uint64_t>>();
+            } catch (const py::cast_error&) {
+              throw ParameterError("seeds", "must be a sequence of integers in 0..2^64-1, one per goal");
+            }
+            const std::vector<TipGoal> goals = targets.cast<std::vector<TipGoal>>();
+            runReleased([&] { b.results = solveBatch(*s.solver, problem, goals, each, o, threads); }, flag, &b.interrupted);
+          } else if (goal_list) {
             const std::vector<TipGoal> goals = targets.cast<std::vector<TipGoal>>();
             runReleased([&] { b.results = solveBatch(*s.solver, problem, goals, o, threads); }, flag, &b.interrupted);
           } else {
@@ -355,10 +369,11 @@ void bindIk(py::module_& m) {
           }
           return b;
         },
-        "solver"_a, "problem"_a, "targets"_a, py::kw_only(), "threads"_a = 1, ARCIK_OPTION_KWARGS,
+        "solver"_a, "problem"_a, "targets"_a, py::kw_only(), "threads"_a = 1, "seeds"_a = py::none(), ARCIK_OPTION_KWARGS,
         (std::string("Solves problem.with_target(targets[i]) for every row of an (N, 3) array (or a list of TipGoals: "
                      "with_goal), on `threads` threads (0 = every core); solve i uses the seed batch_seed(seed, i), "
-                     "so the results do not depend on the thread count. ") + kOptionsDoc).c_str());
+                     "or seeds[i] when seeds (one integer per goal; TipGoals only) is given, so the results do not "
+                     "depend on the thread count. ") + kOptionsDoc).c_str());
   m.def("batch_seed", &batchSeed, "seed"_a, "index"_a, "The seed solve_batch gives target `index`.");
   m.def("derive_seed", &deriveSeed, "seed"_a, "stream"_a, "index"_a,
         "splitmix64(splitmix64(splitmix64(seed) ^ stream) ^ index): arcik's seed derivation (arcik/seed.hpp).");

@@ -113,6 +113,30 @@ def test_solve_batch_is_per_target_solves(robot):
     assert np.array_equal(bg.q, b1.q[:3])
 
 
+def test_solve_batch_with_seeds_is_per_goal_solves(robot):
+    rng = np.random.default_rng(8)
+    targets = arcik.tip_positions(robot, rng.uniform(robot.lower_bounds, robot.upper_bounds, size=(12, 4)))
+    s = arcik.make_solver("pso_lm")
+    p = arcik.IkProblem(robot, targets[0])
+    goals = [arcik.TipGoal.at_position(t) for t in targets]
+    seeds = [arcik.derive_seed(4, 2, i) for i in range(12)]
+    b1 = arcik.solve_batch(s, p, goals, seeds=seeds, threads=1, seed=9)
+    b2 = arcik.solve_batch(s, p, goals, seeds=np.array(seeds, dtype=np.uint64), threads=2)
+    assert np.array_equal(b1.q, b2.q)
+    for i in (0, 5, 11):
+        one = s.solve(p.with_goal(goals[i]), seed=seeds[i])
+        assert np.array_equal(one.q, b1.q[i])
+    plain = arcik.solve_batch(s, p, goals, seed=9, threads=2)
+    same = arcik.solve_batch(s, p, goals, seeds=[arcik.batch_seed(9, i) for i in range(12)], threads=2)
+    assert np.array_equal(plain.q, same.q)
+    with pytest.raises(arcik.ParameterError, match="seeds: has 11 entries for 12 goals"):
+        arcik.solve_batch(s, p, goals, seeds=seeds[:11])
+    with pytest.raises(arcik.ParameterError, match="seeds: is only taken with targets given as a list of TipGoals"):
+        arcik.solve_batch(s, p, targets, seeds=seeds)
+    with pytest.raises(arcik.ParameterError, match="seeds: must be a sequence of integers"):
+        arcik.solve_batch(s, p, goals, seeds=[-1] * 12)
+
+
 def test_solve_batch_bad_targets(robot):
     s = arcik.make_solver("pso")
     p = arcik.IkProblem(robot, [0, 0, 300])

@@ -183,16 +183,18 @@ def test_dexterity_fraction(robot):
     assert np.all(np.isnan(d.fraction[~d.reachable]))
     f = d.fraction[d.reachable]
     assert np.all((f >= 0) & (f <= 1)) and np.all(np.isclose(f * 6, np.round(f * 6)))
-    # one cell by hand: its six direction solves
-    j = int(np.flatnonzero(d.reachable.reshape(-1))[0])
+    # every cell by hand: its six direction solves, a batch of the cell alone (the map solves all
+    # its cells' directions in one batch, with these seeds)
     solver = arcik.make_solver("pso_lm")
-    target = d.grid.points()[j]
-    goals = [arcik.TipGoal.with_direction(target, v) for v in ws.directions(6)]
-    r = arcik.solve_batch(solver, arcik.IkProblem(robot, target), goals, seed=arcik.derive_seed(7, ws.STREAM_DEX, j),
-                          population=8, iterations=10, tolerance_mm=1.0, angle_tolerance_rad=0.2,
-                          max_evaluations=ws.DIRECTION_MAX_EVALUATIONS, stop_at_tolerance=True)
-    ok = (r.error_mm <= 1.0) & (r.angle_error_rad <= 0.2)
-    assert d.fraction.reshape(-1)[j] == np.count_nonzero(ok) / 6
+    for j in np.flatnonzero(d.reachable.reshape(-1)):
+        target = d.grid.points()[j]
+        goals = [arcik.TipGoal.with_direction(target, v) for v in ws.directions(6)]
+        r = arcik.solve_batch(solver, arcik.IkProblem(robot, target), goals,
+                              seed=arcik.derive_seed(7, ws.STREAM_DEX, int(j)), population=8, iterations=10,
+                              tolerance_mm=1.0, angle_tolerance_rad=0.2, max_evaluations=ws.DIRECTION_MAX_EVALUATIONS,
+                              stop_at_tolerance=True)
+        ok = (r.error_mm <= 1.0) & (r.angle_error_rad <= 0.2)
+        assert d.fraction.reshape(-1)[j] == np.count_nonzero(ok) / 6
     assert ws.dexterity(robot, counts=(4, 4, 5), directions=6, angle_tolerance_rad=0.2, chunk_size=1, threads=1,
                         **SMALL).equals(d)
     s = d.summary(threshold=0.0)

@@ -4,6 +4,7 @@
 #include <limits>
 #include <memory>
 #include <stdexcept>
+#include <string>
 #include <vector>
 
 #include "arcik/errors.hpp"
@@ -14,6 +15,7 @@
 #include "arcik/ik/solvers/pso_lm.hpp"
 #include "arcik/kinematics/forward_kinematics.hpp"
 #include "arcik/model/presets.hpp"
+#include "arcik/seed.hpp"
 #include "ik/kernels/evaluation_window.hpp"
 
 using namespace arcik;
@@ -195,6 +197,46 @@ TEST_CASE("solveBatch on 1 and 2 threads equals the sequential solves", "[solver
   CHECK(batchSeed(5, 0) != batchSeed(6, 0));
   CHECK(solveBatch(PsoLmSolver(), base, std::vector<Eigen::Vector3d>{}, o, 2).empty());
   CHECK(solveBatch(PsoLmSolver(), base, std::vector<TipGoal>{}, o, 2).empty());
+}
+
+TEST_CASE("solveBatch with a seed per goal equals the single solves with those seeds", "[solver][batch][threads]") {
+  const Robot robot = dcmSCdcr();
+  const auto targets = randomTargets(robot, 30, 41);
+  const IkProblem base(robot, Eigen::Vector3d(0, 0, 360));
+  std::vector<TipGoal> goals;
+  std::vector<std::uint64_t> seeds;
+  for (std::size_t i = 0; i < targets.size(); ++i) {
+    goals.push_back(TipGoal::atPosition(targets[i]));
+    seeds.push_back(deriveSeed(77, 3, i / 3) + i % 3);  // any seeds: here blocks of three
+  }
+  SolveOptions o;
+  o.seed = 5;  // not used
+  o.tolerance_mm = 1e-6;
+  const PsoLmSolver solver;
+  const auto one = solveBatch(solver, base, goals, seeds, o, 1);
+  const auto two = solveBatch(solver, base, goals, seeds, o, 2);
+  REQUIRE(one.size() == goals.size());
+  for (std::size_t i = 0; i < goals.size(); ++i) {
+    SolveOptions oi = o;
+    oi.seed = seeds[i];
+    const SolveResult direct = solver.solve(base.withGoal(goals[i]), oi);
+    checkIdentical(one[i], direct);
+    checkIdentical(two[i], direct);
+  }
+  // With seeds batchSeed(s, i) it is the batch without them.
+  std::vector<std::uint64_t> plain;
+  for (std::size_t i = 0; i < goals.size(); ++i) plain.push_back(batchSeed(o.seed, i));
+  const auto with = solveBatch(solver, base, goals, plain, o, 2);
+  const auto without = solveBatch(solver, base, goals, o, 2);
+  for (std::size_t i = 0; i < goals.size(); ++i) checkIdentical(with[i], without[i]);
+  seeds.pop_back();
+  CHECK_THROWS_AS(solveBatch(solver, base, goals, seeds, o, 2), ParameterError);
+  try {
+    solveBatch(solver, base, goals, seeds, o, 2);
+  } catch (const ParameterError& e) {
+    CHECK(e.field() == "seeds");
+    CHECK(std::string(e.what()).find("29 entries for 30 goals") != std::string::npos);
+  }
 }
 
 TEST_CASE("solveBatch validates its input and propagates a solve's exception", "[solver][batch][threads]") {

@@ -18,10 +18,20 @@ std::uint64_t batchSeed(std::uint64_t seed, std::size_t index) {
 
 namespace {
 
-// The pool of solveBatch: problem i is base with set(problem, i) applied.
-template <class Set>
+// The pool of solveBatch: problem i is base with set(problem, i) applied, solved with seed(i).
+template <class Set, class Seed>
 std::vector<SolveResult> solveEach(const Solver& solver, const IkProblem& base, std::size_t count,
-                                   const SolveOptions& options, int threads, Set set);
+                                   const SolveOptions& options, int threads, Set set, Seed seed);
+
+void validateGoals(const std::vector<TipGoal>& goals) {
+  for (std::size_t i = 0; i < goals.size(); ++i) {
+    try {
+      goals[i].validate();
+    } catch (const ParameterError& e) {
+      throw ParameterError(e.field(), "goals entry " + std::to_string(i) + ": " + e.message());
+    }
+  }
+}
 
 }  // namespace
 
@@ -34,29 +44,38 @@ std::vector<SolveResult> solveBatch(const Solver& solver, const IkProblem& base,
     if (!targets[i].allFinite())
       throw ParameterError("targets", "entry " + std::to_string(i) + " is not three finite numbers (mm)");
   return solveEach(solver, base, targets.size(), options, threads,
-                   [&](IkProblem& p, std::size_t i) { p.setTarget(targets[i]); });
+                   [&](IkProblem& p, std::size_t i) { p.setTarget(targets[i]); },
+                   [&](std::size_t i) { return batchSeed(options.seed, i); });
 }
 
 std::vector<SolveResult> solveBatch(const Solver& solver, const IkProblem& base, const std::vector<TipGoal>& goals,
                                     const SolveOptions& options, int threads) {
   require(threads >= 0, "threads", "must be >= 0 (0 = one per hardware thread)");
   options.validate(base.robot());
-  for (std::size_t i = 0; i < goals.size(); ++i) {
-    try {
-      goals[i].validate();
-    } catch (const ParameterError& e) {
-      throw ParameterError(e.field(), "goals entry " + std::to_string(i) + ": " + e.message());
-    }
-  }
+  validateGoals(goals);
   return solveEach(solver, base, goals.size(), options, threads,
-                   [&](IkProblem& p, std::size_t i) { p.setGoal(goals[i]); });
+                   [&](IkProblem& p, std::size_t i) { p.setGoal(goals[i]); },
+                   [&](std::size_t i) { return batchSeed(options.seed, i); });
+}
+
+std::vector<SolveResult> solveBatch(const Solver& solver, const IkProblem& base, const std::vector<TipGoal>& goals,
+                                    const std::vector<std::uint64_t>& seeds, const SolveOptions& options,
+                                    int threads) {
+  require(threads >= 0, "threads", "must be >= 0 (0 = one per hardware thread)");
+  if (seeds.size() != goals.size())
+    throw ParameterError("seeds", "has " + std::to_string(seeds.size()) + " entries for " +
+                                      std::to_string(goals.size()) + " goals: give one seed per goal");
+  options.validate(base.robot());
+  validateGoals(goals);
+  return solveEach(solver, base, goals.size(), options, threads,
+                   [&](IkProblem& p, std::size_t i) { p.setGoal(goals[i]); }, [&](std::size_t i) { return seeds[i]; });
 }
 
 namespace {
 
-template <class Set>
+template <class Set, class Seed>
 std::vector<SolveResult> solveEach(const Solver& solver, const IkProblem& base, std::size_t count,
-                                   const SolveOptions& options, int threads, Set set) {
+                                   const SolveOptions& options, int threads, Set set, Seed seed) {
   std::vector<SolveResult> results(count);
   if (count == 0) return results;
   if (threads == 0) threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
@@ -76,7 +95,7 @@ std::vector<SolveResult> solveEach(const Solver& solver, const IkProblem& base, 
       for (std::size_t i; !failed.load(std::memory_order_relaxed) && (i = next.fetch_add(1)) < count;) {
         try {
           set(problem, i);
-          o.seed = batchSeed(options.seed, i);
+          o.seed = seed(i);
           results[i] = solver.solve(problem, o);
         } catch (...) {
           std::lock_guard<std::mutex> lock(error_mutex);

@@ -35,5 +35,12 @@ std::vector<SolveResult> solveBatch(const Solver& solver, const IkProblem& base,
 // for a goal TipGoal::validate refuses (its field, the entry's index in the message), before any solve.
 std::vector<SolveResult> solveBatch(const Solver& solver, const IkProblem& base, const std::vector<TipGoal>& goals,
                                     const SolveOptions& options, int threads = 1);
+// The same with a seed per goal: solve i uses seeds[i] in place of options.seed. For batches
+// made of smaller batches, each with its own seeds (a workspace map's cells, each with its set
+// of tip directions), solved in one pool so that no thread waits for the slowest solve of a
+// small batch. Throws ParameterError if seeds.size() != goals.size(), before any solve.
+std::vector<SolveResult> solveBatch(const Solver& solver, const IkProblem& base, const std::vector<TipGoal>& goals,
+                                    const std::vector<std::uint64_t>& seeds, const SolveOptions& options,
+                                    int threads = 1);
 
 }  // namespace arcik
