@@ -160,3 +160,122 @@ TEST_CASE("the penalty's typed scratch gives the residuals of the scratch-free c
   // A term without buffers has no scratch: IkProblem calls its residuals() directly.
   CHECK(ClosenessTerm(Eigen::VectorXd::Zero(4), 1.0).makeScratch() == nullptr);
 }
+
+namespace {
+
+// Robots for the Jacobian checks: the paper's robot (tube radius 5), one with free planes,
+// extensible sections and a placed base, and a long one that curls onto itself (self pairs).
+Robot extensibleOnPlacedBase() {
+  std::vector<Section> s(3);
+  for (auto& x : s) {
+    x.length = 120.0;
+    x.length_free = true;
+    x.length_min = 60.0;
+    x.length_max = 180.0;
+    x.phi_free = true;
+    x.radius = 6.0;
+  }
+  Eigen::Isometry3d base = Eigen::Isometry3d::Identity();
+  base.translate(Eigen::Vector3d(20.0, -10.0, 5.0));
+  base.rotate(Eigen::AngleAxisd(0.3, Eigen::Vector3d(1.0, 0.5, 0.0).normalized()));
+  return Robot(s, "extensible3", RotationConvention::webster_jones, base);
+}
+
+Robot curlingRobot() {
+  std::vector<Section> s(6);
+  for (std::size_t k = 0; k < s.size(); ++k) {
+    s[k].length = 60.0;
+    s[k].phi = (k % 2) ? 0.3 : 0.0;
+    s[k].theta_min = -2.5;
+    s[k].theta_max = 2.5;
+    s[k].radius = 4.0;
+  }
+  return Robot(s, "curl");
+}
+
+}  // namespace
+
+TEST_CASE("collision penalty: the analytic Jacobian matches central differences of its residuals",
+          "[collision][penalty][jacobian]") {
+  struct Case {
+    Robot robot;
+    int obstacles;
+    std::uint64_t seed;
+  };
+  const std::vector<Case> cases = {{dcmSCdcr(5.0), 60, 11}, {dcmSCdcr(5.0), 200, 12},
+                                   {extensibleOnPlacedBase(), 80, 13}, {curlingRobot(), 0, 14}};
+  int compared = 0, self_rows = 0, kinds = 0;
+  std::vector<int> by_shape(5, 0);
+  for (const Case& k : cases) {
+    Rng rng(k.seed);
+    std::vector<Obstacle> obs = randomObstacles(k.obstacles, rng, -200, 300);
+    if (k.obstacles > 0) {
+      Obstacle mesh = Obstacle::fromMesh(at(Eigen::Vector3d(40, 30, 150), Eigen::Vector3d(0.3, 0.2, 0.1)),
+                                     cubeMesh(Eigen::Vector3d(40, 30, 50)));
+      obs.push_back(mesh);
+    }
+    auto world = std::make_shared<CollisionWorld>(obs);
+    CollisionOptions opt;
+    opt.safety_margin = 6.0;
+    auto checker = std::make_shared<const CollisionChecker>(k.robot, world, opt);
+    const CollisionPenalty penalty(checker);
+    auto scratch = penalty.makeScratch();
+    const int m = penalty.size(), n = k.robot.numVariables();
+    Eigen::VectorXd r(m), r_plain(m), rp(m), rm(m), rp2(m), rm2(m);
+    Eigen::MatrixXd jac(m, n);
+    CollisionChecker::Scratch cs = checker->makeScratch();
+    std::vector<double> plain, with;
+    std::vector<CapsuleContact> contacts;
+    for (int trial = 0; trial < 150; ++trial) {
+      const Eigen::VectorXd q = randomConfig(k.robot, rng);
+      const Eigen::Vector3d tip = tipPosition(k.robot, q);
+      REQUIRE(scratch->residualsAndJacobian(q, tip, r, jac));
+      scratch->residuals(q, tip, r_plain);
+      CHECK(r == r_plain);  // the same residuals, bit for bit
+      checker->capsuleClearances(q, cs, opt.safety_margin, plain);
+      checker->capsuleContacts(q, cs, opt.safety_margin, with, contacts);
+      CHECK(plain == with);
+      for (int i = 0; i < m; ++i) {
+        if (!(r[i] > 0.0)) {
+          CHECK(jac.row(i).isZero(0.0));
+          continue;
+        }
+        const CapsuleContact& c = contacts[static_cast<std::size_t>(i)];
+        CHECK(c.distance == with[static_cast<std::size_t>(i)]);
+        for (int j = 0; j < n; ++j) {
+          // Central differences at two steps: where they agree the residual is smooth there (no
+          // switch of the nearest pair, no kink of a box's distance), and the Jacobian must match.
+          const double h = 1e-5 * std::max(1.0, k.robot.upperBounds()[j] - k.robot.lowerBounds()[j]);
+          Eigen::VectorXd qp = q, qm = q, qp2 = q, qm2 = q;
+          qp[j] += h, qm[j] -= h, qp2[j] += 2 * h, qm2[j] -= 2 * h;
+          scratch->residuals(qp, tip, rp);
+          scratch->residuals(qm, tip, rm);
+          scratch->residuals(qp2, tip, rp2);
+          scratch->residuals(qm2, tip, rm2);
+          // A kink between the steps (two pairs tied, a face change) shows in the second
+          // differences: at steps h and 2h they agree for a smooth residual, and differ by a
+          // factor 2 across a kink (a jump of the slope).
+          const double d1 = (rp[i] - rm[i]) / (2 * h), d2 = (rp2[i] - rm2[i]) / (4 * h);
+          const double c1 = (rp[i] - 2 * r[i] + rm[i]) / (h * h), c2 = (rp2[i] - 2 * r[i] + rm2[i]) / (4 * h * h);
+          const double scale = std::max(1.0, std::abs(d1));
+          if (std::abs(d1 - d2) > 1e-6 * scale || std::abs(c1 - c2) > 1e-2 * std::max(1.0, std::abs(c1)) ||
+              rp2[i] == 0.0 || rm2[i] == 0.0)
+            continue;
+          INFO(k.robot.name() << " capsule " << i << " variable " << j << " obstacle " << c.obstacle << " type "
+                              << (c.obstacle >= 0 ? toString(obs[static_cast<std::size_t>(c.obstacle)].type) : "self") << " other "
+                              << c.other_capsule << " distance " << c.distance);
+          CHECK(jac(i, j) == Approx(d1).margin(1e-6 * scale));
+          ++compared;
+          if (c.other_capsule >= 0) ++self_rows;
+          if (c.obstacle >= 0) ++by_shape[static_cast<std::size_t>(obs[static_cast<std::size_t>(c.obstacle)].type)];
+        }
+      }
+    }
+  }
+  for (const int count : by_shape) kinds += count > 20;
+  INFO("compared " << compared << ", self " << self_rows << ", per shape " << by_shape[0] << " " << by_shape[1] << " "
+                   << by_shape[2] << " " << by_shape[3] << " " << by_shape[4]);
+  CHECK(compared > 2000);
+  CHECK(self_rows > 100);
+  CHECK(kinds == 5);  // spheres, boxes, cylinders, capsules and the mesh all checked
+}

@@ -99,7 +99,7 @@ namespace {
 // triangle (docs/collision.md). Exact when below `bound`, else kInfinity; `stop` as in
 // MeshBvh::axisDistance2.
 PairDistance meshDistance(const MeshGeometry& m, const Eigen::Isometry3d& pose, const Eigen::Isometry3d& inverse,
-                          const Capsule& c, double bound, double stop) {
+                          const Capsule& c, double bound, double stop, Eigen::Vector3d* axis_point = nullptr) {
   PairDistance out;
   // The axis distance is >= 0: nothing is below a bound <= -R. Otherwise search the axis
   // distances below bound + R, widened by a relative 1e-9 so that rounding never loses one.
@@ -117,6 +117,7 @@ PairDistance meshDistance(const MeshGeometry& m, const Eigen::Isometry3d& pose, 
   }
   out.on_other = pose * on_mesh;
   const Eigen::Vector3d s = pose * on_axis;
+  if (axis_point) *axis_point = s;
   const Eigen::Vector3d v = out.on_other - s;
   const double n = v.norm();
   out.on_robot = s + c.radius * (n > 0.0 ? Eigen::Vector3d(v / n) : detail::anyPerpendicular(c.b - c.a));
@@ -132,9 +133,11 @@ namespace {
 // (detail::minimiseAlongSegment), minus the capsule radius (exact when
 // separated; when penetrating, the depth of the deepest axis point, a lower bound of the
 // translation depth).
+// With `contact`, also the axis parameter and the world-frame outward normal (the signed
+// distance function's gradient at the axis point).
 template <class Surface>
 PairDistance sweptDistance(const Capsule& c, const Eigen::Isometry3d& pose, const Eigen::Isometry3d& inv,
-                           Surface&& surface) {
+                           Surface&& surface, CapsuleContact* contact = nullptr) {
   const Eigen::Vector3d a = inv * c.a, b = inv * c.b;
   const double t = detail::minimiseAlongSegment(a, b, [&](const Eigen::Vector3d& p) { return surface(p).sd; });
   const Eigen::Vector3d p = a + t * (b - a);
@@ -143,7 +146,26 @@ PairDistance sweptDistance(const Capsule& c, const Eigen::Isometry3d& pose, cons
   out.distance = s.sd - c.radius;
   out.on_robot = pose * Eigen::Vector3d(p - c.radius * s.n);
   out.on_other = pose * s.q;
+  if (contact) {
+    contact->s = t;
+    contact->normal = pose.linear() * s.n;
+    contact->gradient = s.sd > 0.0;  // outside, the distance to a convex solid is smooth
+  }
   return out;
+}
+
+// The parameter of point p of segment [a, b] (0 for a segment of zero length).
+double segmentParameter(const Eigen::Vector3d& p, const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
+  const Eigen::Vector3d d = b - a;
+  const double l2 = d.squaredNorm();
+  return l2 > 0.0 ? std::clamp((p - a).dot(d) / l2, 0.0, 1.0) : 0.0;
+}
+
+// The unit vector from `from` to `to`, or 0 when they coincide.
+Eigen::Vector3d unitOrZero(const Eigen::Vector3d& to, const Eigen::Vector3d& from) {
+  const Eigen::Vector3d d = to - from;
+  const double n = d.norm();
+  return n > 0.0 ? Eigen::Vector3d(d / n) : Eigen::Vector3d::Zero();
 }
 
 }  // namespace
@@ -188,6 +210,52 @@ double CollisionWorld::signedDistance(const Capsule& c, int i, double bound) con
     return (on_obstacle - on_capsule).norm() - c.radius - o.radius;
   }
   return distance(c, i, bound).distance;
+}
+
+CapsuleContact CollisionWorld::contact(const Capsule& c, int i) const {
+  const auto k = static_cast<std::size_t>(i);
+  const Obstacle& o = obstacles_[k];
+  CapsuleContact out;
+  out.obstacle = i;
+  switch (o.type) {
+    case ShapeType::Sphere:
+    case ShapeType::Capsule: {
+      // The distance() of swept spheres: |p - p'| - R - r' with p, p' the cores' closest points.
+      Eigen::Vector3d on_capsule, on_obstacle;
+      detail::closestSegmentSegment(c.a, c.b, impl_->p0[k], impl_->p1[k], on_capsule, on_obstacle);
+      out.distance = (on_obstacle - on_capsule).norm() - c.radius - o.radius;
+      out.s = segmentParameter(on_capsule, c.a, c.b);
+      out.normal = unitOrZero(on_capsule, on_obstacle);
+      return out;
+    }
+    case ShapeType::Box: {
+      const Eigen::Vector3d h = 0.5 * o.size;
+      out.distance = sweptDistance(c, o.pose, impl_->inverse_pose[k],
+                                   [&](const Eigen::Vector3d& p) { return detail::boxSurface(p, h); }, &out)
+                         .distance;
+      return out;
+    }
+    case ShapeType::Cylinder: {
+      const double r = o.radius, hl = 0.5 * o.length;
+      out.distance = sweptDistance(c, o.pose, impl_->inverse_pose[k],
+                                   [&](const Eigen::Vector3d& p) { return detail::cylinderSurface(p, r, hl); }, &out)
+                         .distance;
+      return out;
+    }
+    case ShapeType::Mesh:
+      break;
+  }
+  // A mesh: the axis distance minus the radius, so its gradient is the unit vector from the
+  // nearest mesh point to the nearest axis point.
+  Eigen::Vector3d axis_point = Eigen::Vector3d::Zero();
+  const PairDistance d = meshDistance(*impl_->mesh[k], o.pose, impl_->inverse_pose[k], c, kInfinity, 0.0, &axis_point);
+  out.distance = d.distance;
+  if (d.distance < kInfinity) {
+    out.s = segmentParameter(axis_point, c.a, c.b);
+    out.normal = unitOrZero(axis_point, d.on_other);
+    out.gradient = d.distance + c.radius > 1e-9 * std::max(1.0, c.radius);  // not an axis crossing the mesh
+  }
+  return out;
 }
 
 bool CollisionWorld::intersects(const Capsule& c, int i) const {
@@ -530,7 +598,7 @@ ClosestPair CollisionChecker::closestPair(const Eigen::VectorXd& q, Scratch& scr
 // the exact distance of each candidate whose box is not already farther than the best so far.
 // Same minimum as nearest (the order of visits cannot change a minimum).
 void CollisionChecker::obstacleClearances(const std::vector<Capsule>& caps, double cutoff, std::vector<int>& candidates,
-                                          std::vector<double>& out) const {
+                                          std::vector<double>& out, std::vector<int>* who) const {
   const AabbTree& tree = world_->broadPhase();
   const int per = options_.capsules_per_section, n = static_cast<int>(caps.size());
   const double grow = std::max(cutoff, 0.0);
@@ -549,7 +617,7 @@ void CollisionChecker::obstacleClearances(const std::vector<Capsule>& caps, doub
       const Capsule& c = caps[static_cast<std::size_t>(ci)];
       const Aabb box = capsuleBounds(c);
       double best = cutoff;  // only distances below the cutoff count
-      bool found = false;
+      int found = -1;
       for (const int i : candidates) {
         const Aabb& b = world_->bounds(i);
         // The boxes' squared gap: a lower bound of the distance (as in AabbTree::visitNear).
@@ -558,25 +626,65 @@ void CollisionChecker::obstacleClearances(const std::vector<Capsule>& caps, doub
         const double d = world_->signedDistance(c, i, best);
         if (d < best) {
           best = d;
-          found = true;
+          found = i;
         }
       }
-      if (found) out[static_cast<std::size_t>(ci)] = best;
+      if (found >= 0) {
+        out[static_cast<std::size_t>(ci)] = best;
+        if (who) (*who)[static_cast<std::size_t>(ci)] = found;
+      }
     }
   }
 }
 
 void CollisionChecker::capsuleClearances(const Eigen::VectorXd& q, Scratch& scratch, double cutoff,
                                          std::vector<double>& out) const {
+  clearances(q, scratch, cutoff, out, nullptr);
+}
+
+void CollisionChecker::capsuleContacts(const Eigen::VectorXd& q, Scratch& scratch, double cutoff,
+                                       std::vector<double>& out, std::vector<CapsuleContact>& contacts) const {
+  clearances(q, scratch, cutoff, out, &scratch.pairs);
+  const auto& caps = scratch.capsules;
+  contacts.assign(caps.size(), CapsuleContact{});
+  for (std::size_t ci = 0; ci < caps.size(); ++ci) {
+    if (!(out[ci] < cutoff)) continue;
+    const int w = scratch.pairs[ci];
+    CapsuleContact& k = contacts[ci];
+    if (w >= 0) {
+      k = world_->contact(caps[ci], w);
+    } else if (w <= -2) {
+      // The self pair's closest points, as capsuleDistance finds them; the normal from the
+      // other capsule's core to this one's.
+      const auto j = static_cast<std::size_t>(-2 - w);
+      Eigen::Vector3d p, p_other;
+      detail::closestSegmentSegment(caps[ci].a, caps[ci].b, caps[j].a, caps[j].b, p, p_other);
+      k.other_capsule = static_cast<int>(j);
+      k.s = segmentParameter(p, caps[ci].a, caps[ci].b);
+      k.other_s = segmentParameter(p_other, caps[j].a, caps[j].b);
+      k.normal = unitOrZero(p, p_other);
+    }
+    k.distance = out[ci];
+  }
+}
+
+void CollisionChecker::clearances(const Eigen::VectorXd& q, Scratch& scratch, double cutoff, std::vector<double>& out,
+                                  std::vector<int>* who) const {
   updateChain(q, scratch);
   const auto& caps = scratch.capsules;
   const auto& sph = scratch.spheres;
   out.assign(static_cast<std::size_t>(num_capsules_), kInfinity);
+  if (who) who->assign(static_cast<std::size_t>(num_capsules_), -1);
   if (!world_->empty()) {
-    if (std::isfinite(cutoff))
-      obstacleClearances(caps, cutoff, scratch.candidates, out);
-    else
-      for (std::size_t ci = 0; ci < caps.size(); ++ci) out[ci] = world_->nearest(caps[ci], cutoff).distance;
+    if (std::isfinite(cutoff)) {
+      obstacleClearances(caps, cutoff, scratch.candidates, out, who);
+    } else {
+      for (std::size_t ci = 0; ci < caps.size(); ++ci) {
+        int obstacle = -1;
+        out[ci] = world_->nearest(caps[ci], cutoff, &obstacle).distance;
+        if (who) (*who)[ci] = obstacle;
+      }
+    }
   }
   if (chain_tree_.empty()) return;
   // Self pairs: a node pair is skipped unless its boxes could come below the cutoff and improve
@@ -620,8 +728,14 @@ void CollisionChecker::capsuleClearances(const Eigen::VectorXd& q, Scratch& scra
           if (spheresApart(sph[a], sph[b], std::min(cutoff, std::max(out[a], out[b])))) return true;
           const double d = capsuleDistance(caps[a], caps[b]).distance;
           if (d < cutoff) {
-            out[a] = std::min(out[a], d);
-            out[b] = std::min(out[b], d);
+            if (d < out[a]) {
+              out[a] = d;
+              if (who) (*who)[a] = -2 - j;
+            }
+            if (d < out[b]) {
+              out[b] = d;
+              if (who) (*who)[b] = -2 - i;
+            }
           }
           return true;
         });

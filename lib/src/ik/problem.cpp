@@ -233,6 +233,35 @@ void IkProblem::residualsAt(const Eigen::VectorXd& q, const Eigen::Vector3d& tip
   }
 }
 
+bool IkProblem::residualsWithTermJacobians(const Eigen::VectorXd& q, const Eigen::Isometry3d& tip_frame, Workspace& ws,
+                                           Eigen::Ref<Eigen::MatrixXd> term_jac) const {
+  if (ws.residuals.size() != num_residuals_) ws.residuals.setZero(num_residuals_);
+  const Eigen::Vector3d tip = tip_frame.translation();
+  if (goal_.hasAngle()) angleResidual(tip_frame.linear(), ws.residuals.data() + 3);
+  ws.residuals.head<3>() = positionResidual(goal_.position, tip);
+  ws.analytic.assign(terms_.size(), 0);
+  bool all = true;
+  int offset = goal_residuals_;
+  for (std::size_t i = 0; i < terms_.size(); ++i) {
+    const int m = terms_[i]->size();
+    auto out = ws.residuals.segment(offset, m);
+    TermScratch* scratch = ws.scratch[i].get();
+    if (scratch && scratch->residualsAndJacobian(q, tip, out, term_jac.middleRows(offset - goal_residuals_, m))) {
+      ws.analytic[i] = 1;
+    } else {
+      evaluateTerm(*terms_[i], scratch, q, tip, out);
+      all = false;
+    }
+    offset += m;
+  }
+  return all;
+}
+
+void IkProblem::termResiduals(std::size_t t, const Eigen::VectorXd& q, const Eigen::Vector3d& tip, Workspace& ws,
+                              Eigen::Ref<Eigen::VectorXd> out) const {
+  evaluateTerm(*terms_[t], ws.scratch[t].get(), q, tip, out);
+}
+
 Evaluation IkProblem::evaluate(const Eigen::VectorXd& q, Workspace& ws) const {
   robot_->checkConfiguration(q);
   Evaluation e;

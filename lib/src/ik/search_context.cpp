@@ -152,7 +152,17 @@ bool SearchContext::residualsAndJacobian(const Eigen::VectorXd& q, Eigen::Vector
   const bool reduce = compact && type == GoalType::pose;
   const int g_rows = reduce ? 6 : g, m_rows = m - g + g_rows;
   if (r.size() != m) r.resize(m);
-  if (jac.rows() != m_rows || jac.cols() != n) jac.resize(m_rows, n);
+  if (jac.rows() != m_rows || jac.cols() != n) {
+    jac.resize(m_rows, n);
+    // A term's analytic Jacobian writes its rows at once: a fresh matrix of a long robot (tens
+    // of MB) is first touched here, page by page, between polls.
+    if (m > g && static_cast<double>(m_rows) * n > kFreshTouch) {
+      for (int j = 0; j < n; ++j) {
+        if (j % 16 == 0 && !keepGoing()) return false;
+        jac.col(j).setZero();
+      }
+    }
+  }
   // Column j of the goal's rows: -d(tip)/dq_j, then the angle residual's -w d(z_tip)/dq_j
   // (direction) or -w / sqrt(2) d(R_tip e_i)/dq_j, i = 0..2 (pose), with d(R e_i)/dq_j = w_j x R e_i.
   Eigen::Isometry3d frame;  // the tip frame of an angle goal, from tipJacobian
@@ -180,21 +190,29 @@ bool SearchContext::residualsAndJacobian(const Eigen::VectorXd& q, Eigen::Vector
   } else {
     tipJacobian(problem_.robot(), q, jtip_, &frame);
   }
-  // With terms, the goal's rows are written column by column below: a fresh m x n matrix of a
-  // long robot is first touched there, page by page, between polls.
+  // The residuals from the tip the Jacobian returned (tipPosition's, or tipPose's frame), with
+  // the rows of the terms that have an analytic Jacobian.
+  bool differences = false;
+  if (m == g) {
+    problem_.residualsAt(q, frame, ws_);
+  } else {
+    differences = !problem_.residualsWithTermJacobians(q, frame, ws_, jac.bottomRows(m - g));
+  }
+  // Without differences to take, the goal's rows now; with them, column by column below: a
+  // fresh m x n matrix of a long robot is first touched there, page by page, between polls.
   if (m == 3) {
     jac = -jpos_;
-  } else if (m == g) {
+  } else if (!differences) {
     for (int j = 0; j < n; ++j) goalColumn(j);
   }
-  // The residuals from the tip the Jacobian returned (tipPosition's, or tipPose's frame).
-  problem_.residualsAt(q, frame, ws_);
   r = ws_.residuals;
   evaluations_ += 1 + n;
   bool complete = true;
-  if (m > g) {
-    // Terms have no analytic derivative in general; forward differences, one step per variable,
-    // taken towards the interior so every probe stays within the bounds. Each is an evaluation.
+  if (differences) {
+    // The other terms: forward differences, one step per variable, taken towards the interior
+    // so every probe stays within the bounds. Each is an evaluation.
+    const auto& terms = problem_.terms();
+    if (term_step_.size() != m - g) term_step_.resize(m - g);
     qh_ = q;
     for (int j = 0; j < n; ++j) {
       if (!budgetLeft()) {
@@ -204,10 +222,19 @@ bool SearchContext::residualsAndJacobian(const Eigen::VectorXd& q, Eigen::Vector
       const double h = 1e-7 * std::max(1.0, range_[j]);
       const double step = q[j] + h <= upper_[j] ? h : -h;
       qh_[j] = q[j] + step;
-      problem_.residuals(qh_, ws_);
+      const Eigen::Vector3d tip = tipPosition(problem_.robot(), qh_);
       ++evaluations_;
       goalColumn(j);
-      jac.col(j).tail(m - g) = (ws_.residuals.tail(m - g) - r.tail(m - g)) / step;
+      int offset = 0;
+      for (std::size_t t = 0; t < terms.size(); ++t) {
+        const int size = terms[t]->size();
+        if (!ws_.analytic[t]) {
+          auto out = term_step_.segment(offset, size);
+          problem_.termResiduals(t, qh_, tip, ws_, out);
+          jac.col(j).segment(g_rows + offset, size) = (out - r.segment(g + offset, size)) / step;
+        }
+        offset += size;
+      }
       qh_[j] = q[j];
     }
   }

@@ -36,6 +36,41 @@ inline void arcStep(double l, double theta, double cp, double sp, RotationConven
 
 }  // namespace
 
+void detail::sectionCapsules(const Robot& robot, const Eigen::VectorXd& q, int k, int n, Eigen::Matrix3d& r,
+                             Eigen::Vector3d& p, Capsule* out) {
+  const double l = robot.length(q, k), th = robot.theta(q, k);
+  double cp = robot.cosPhi(k), sp = robot.sinPhi(k);
+  if (const int i = robot.phiIndex(k); i >= 0) {
+    cp = std::cos(q[i]);
+    sp = std::sin(q[i]);
+  }
+  const double radius = robot.section(k).radius + arcSagitta(l / n, th / n);
+  // One sub-arc transform, chained: O(n) per section, no trigonometry per point.
+  Eigen::Matrix3d r_sub, r_full;
+  Eigen::Vector3d p_sub, p_full;
+  arcStep(l / n, th / n, cp, sp, RotationConvention::webster_jones, r_sub, p_sub);
+  Eigen::Matrix3d ri = r;
+  Eigen::Vector3d pi = p;
+  for (int j = 0; j < n; ++j) {
+    Capsule& cap = out[j];
+    cap.a = pi;
+    if (j + 1 < n) {
+      pi += ri * p_sub;
+      ri = ri * r_sub;
+    } else {
+      // The section end exactly (no drift carried into the next section).
+      arcStep(l, th, cp, sp, robot.rotation(), r_full, p_full);
+      pi = p + r * p_full;
+      ri = r * r_full;
+    }
+    cap.b = pi;
+    cap.radius = radius;
+    cap.section = k;
+  }
+  r = ri;
+  p = pi;
+}
+
 void capsuleChain(const Robot& robot, const Eigen::VectorXd& q, int capsules_per_section,
                   std::vector<Capsule>& out) {
   if (capsules_per_section < 1)
@@ -45,40 +80,7 @@ void capsuleChain(const Robot& robot, const Eigen::VectorXd& q, int capsules_per
   out.resize(static_cast<std::size_t>(ns * n));
   Eigen::Matrix3d r = robot.base().linear();  // section base frame, in the world
   Eigen::Vector3d p = robot.base().translation();
-  Eigen::Matrix3d r_sub, r_full;
-  Eigen::Vector3d p_sub, p_full;
-  std::size_t c = 0;
-  for (int k = 0; k < ns; ++k) {
-    const double l = robot.length(q, k), th = robot.theta(q, k);
-    double cp = robot.cosPhi(k), sp = robot.sinPhi(k);
-    if (const int i = robot.phiIndex(k); i >= 0) {
-      cp = std::cos(q[i]);
-      sp = std::sin(q[i]);
-    }
-    const double radius = robot.section(k).radius + arcSagitta(l / n, th / n);
-    // One sub-arc transform, chained: O(n) per section, no trigonometry per point.
-    arcStep(l / n, th / n, cp, sp, RotationConvention::webster_jones, r_sub, p_sub);
-    Eigen::Matrix3d ri = r;
-    Eigen::Vector3d pi = p;
-    for (int j = 0; j < n; ++j) {
-      Capsule& cap = out[c++];
-      cap.a = pi;
-      if (j + 1 < n) {
-        pi += ri * p_sub;
-        ri = ri * r_sub;
-      } else {
-        // The section end exactly (no drift carried into the next section).
-        arcStep(l, th, cp, sp, robot.rotation(), r_full, p_full);
-        pi = p + r * p_full;
-        ri = r * r_full;
-      }
-      cap.b = pi;
-      cap.radius = radius;
-      cap.section = k;
-    }
-    r = ri;
-    p = pi;
-  }
+  for (int k = 0; k < ns; ++k) detail::sectionCapsules(robot, q, k, n, r, p, out.data() + static_cast<std::size_t>(k) * n);
 }
 
 std::vector<Capsule> capsuleChain(const Robot& robot, const Eigen::VectorXd& q, int capsules_per_section) {

@@ -3,6 +3,7 @@
 
 #include <Eigen/Core>
 
+#include "arcik/kinematics/capsule_chain.hpp"
 #include "arcik/kinematics/forward_kinematics.hpp"
 
 namespace arcik {
@@ -18,6 +19,12 @@ struct ArcShape {
   double g, h, dg, dh, c, s;
 };
 ArcShape arcShape(double theta);
+
+// The capsules of section k of the chain, capsuleChain's bit for bit, from the section's base
+// frame (r, p: its rotation and position in the world) into out[0 .. n): n capsules per
+// section. r and p become the section's end frame. q must have numVariables() entries.
+void sectionCapsules(const Robot& robot, const Eigen::VectorXd& q, int k, int n, Eigen::Matrix3d& r, Eigen::Vector3d& p,
+                     Capsule* out);
 
 }  // namespace detail
 }  // namespace arcik

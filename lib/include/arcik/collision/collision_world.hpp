@@ -43,6 +43,25 @@ struct PairDistance {
   Eigen::Vector3d on_other = Eigen::Vector3d::Zero();
 };
 
+// A capsule's nearest pair and how its signed distance changes to first order, for analytic
+// gradients (the collision penalty's Jacobian). The distance is realised at the point
+// a + s (b - a) of the capsule's axis; moving that point by dp and the capsule's radius by dR
+// changes it by normal . dp - dR (envelope theorem: the closest points are stationary). For a
+// self pair the other capsule's axis point at other_s, moving by dp', and its radius by dR',
+// add -normal . dp' - dR'. normal is a unit vector, or 0 where two axes touch or cross.
+// gradient is false where this first-order change does not hold: an axis inside a box or a
+// cylinder (the distance along it has a kink where two faces tie) or crossing a mesh; callers
+// then difference the pair's distance instead.
+// Thread safety: a value type; distinct objects may be used concurrently, one object not.
+struct CapsuleContact {
+  double distance = kInfinity;  // signed, mm; kInfinity: nothing below the query's cutoff
+  int obstacle = -1;            // obstacle index, or -1
+  int other_capsule = -1;       // self pair: the other capsule, else -1
+  double s = 0.0, other_s = 0.0;
+  Eigen::Vector3d normal = Eigen::Vector3d::Zero();
+  bool gradient = true;
+};
+
 // Thread safety: immutable after construction; const members may be called from any number of threads.
 class CollisionWorld {
  public:
@@ -70,6 +89,8 @@ class CollisionWorld {
   // distance(c, i, bound).distance, bit for bit, without the witness points (cheaper for
   // spheres and capsules: the clearance queries' inner loop).
   double signedDistance(const Capsule& c, int i, double bound = kInfinity) const;
+  // distance(c, i) with its first-order change (CapsuleContact; obstacle = i).
+  CapsuleContact contact(const Capsule& c, int i) const;
   // Whether the capsule touches or penetrates obstacle i (distance <= 0).
   bool intersects(const Capsule& c, int i) const;
 
@@ -142,6 +163,7 @@ class CollisionChecker {
     std::vector<int> candidates;           // broad-phase hits of one section (capsuleClearances)
     std::vector<Aabb> chain_boxes;         // self broad phase: each chain-tree node's box
     std::vector<double> chain_bounds;      // and the largest clearance below it (capsuleClearances)
+    std::vector<int> pairs;                // capsuleContacts: the pair of each capsule's clearance
   };
   Scratch makeScratch() const;
 
@@ -155,6 +177,12 @@ class CollisionChecker {
   // `cutoff`, kInfinity when nothing is within cutoff. `out` is resized (no allocation when
   // its capacity suffices).
   void capsuleClearances(const Eigen::VectorXd& q, Scratch& scratch, double cutoff, std::vector<double>& out) const;
+  // capsuleClearances (`out` the same values, bit for bit) and, for every capsule whose
+  // clearance is below the cutoff, the pair realising it with its first-order change
+  // (contacts[i]; distance kInfinity for the others). The pair is the first found of the
+  // smallest distance; where two pairs tie, either gives a valid one-sided gradient.
+  void capsuleContacts(const Eigen::VectorXd& q, Scratch& scratch, double cutoff, std::vector<double>& out,
+                       std::vector<CapsuleContact>& contacts) const;
 
   // Signed distance between two capsules of the chain (exact, closed form).
   static PairDistance capsuleDistance(const Capsule& a, const Capsule& b);
@@ -188,8 +216,12 @@ class CollisionChecker {
   template <class Prune, class Leaf>
   bool visitSelfLeaves(const Scratch& scratch, Prune&& prune, Leaf&& leaf) const;
   void updateChain(const Eigen::VectorXd& q, Scratch& scratch) const;
+  // `who`, when given, receives per capsule the pair of its entry in `out`: an obstacle index
+  // >= 0, -2 - j for the self pair with capsule j, -1 for none.
   void obstacleClearances(const std::vector<Capsule>& caps, double cutoff, std::vector<int>& candidates,
-                          std::vector<double>& out) const;
+                          std::vector<double>& out, std::vector<int>* who) const;
+  void clearances(const Eigen::VectorXd& q, Scratch& scratch, double cutoff, std::vector<double>& out,
+                  std::vector<int>* who) const;
 };
 
 }  // namespace arcik

@@ -7,6 +7,13 @@
 // w/2 sum max(0, m - d_i)^2 is zero at clearance >= m, C1 at the margin, and keeps growing
 // through penetration (d_i < 0).
 //
+// Its Jacobian is analytic in the clearances (Scratch::residualsAndJacobian): where capsule i
+// is within the margin, dr_i/dq = -sqrt(w) dd_i/dq with dd_i = n . dp - dR at the pair's
+// closest axis point p and normal n (CapsuleContact), so one clearance query serves all the
+// columns; dp/dq and dR/dq come from central differences of the capsule chain alone (smooth
+// and cheap: no clearance query per column). A variable moves its own section's capsules and
+// every later one rigidly with that section's end frame, so a column recomputes one section.
+//
 // satisfied(): no capsule penetrates, i.e. every d_i > 0 (r_i < sqrt(w) m). Being inside the
 // margin is penalised but allowed: a goal near an obstacle can still be reached. With m = 0 the
 // residuals cannot tell touching from free, and satisfied() means every r_i == 0 (d_i >= 0).
@@ -34,12 +41,21 @@ class CollisionPenalty : public ResidualTerm {
    public:
     explicit Scratch(const CollisionPenalty& penalty);
     void residuals(const Eigen::VectorXd& q, const Eigen::Vector3d& tip, Eigen::Ref<Eigen::VectorXd> out) override;
+    bool residualsAndJacobian(const Eigen::VectorXd& q, const Eigen::Vector3d& tip, Eigen::Ref<Eigen::VectorXd> out,
+                              Eigen::Ref<Eigen::MatrixXd> jac) override;
 
    private:
     std::shared_ptr<const CollisionChecker> checker_;
     double sqrt_weight_, margin_;
     CollisionChecker::Scratch query_;
     std::vector<double> clearance_;
+    std::vector<CapsuleContact> contacts_;
+    std::vector<Capsule> section_, plus_, minus_;  // one section's capsules at q, q + h e_j, q - h e_j
+    std::vector<Eigen::Matrix3d> base_r_;           // the section frames at q (residualsAndJacobian)
+    std::vector<Eigen::Vector3d> base_p_;
+    std::vector<int> variable_section_;             // the section of each variable
+    std::vector<int> active_;                       // the capsules within the margin
+    Eigen::VectorXd qh_;
   };
 
   std::string name() const override { return "collision"; }

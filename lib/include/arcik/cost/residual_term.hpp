@@ -23,6 +23,14 @@ class TermScratch {
   // The term's residuals at q (tip = FK tip position of q, already computed) into out
   // (ResidualTerm::size() entries).
   virtual void residuals(const Eigen::VectorXd& q, const Eigen::Vector3d& tip, Eigen::Ref<Eigen::VectorXd> out) = 0;
+  // For a term with an analytic Jacobian: its residuals at q into `out`, as residuals() writes
+  // them, and d(out)/dq into `jac` (size() x q.size()); returns true. The default returns false
+  // and writes nothing: callers then take forward differences of residuals().
+  virtual bool residualsAndJacobian(const Eigen::VectorXd& q, const Eigen::Vector3d& tip, Eigen::Ref<Eigen::VectorXd> out,
+                                    Eigen::Ref<Eigen::MatrixXd> jac) {
+    (void)q, (void)tip, (void)out, (void)jac;
+    return false;
+  }
 };
 
 // An extra term of the objective.

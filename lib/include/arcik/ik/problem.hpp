@@ -90,6 +90,7 @@ class IkProblem {
     Matrix3X tips;             // batch tip positions; grows to the largest batch, never shrinks
     Eigen::VectorXd column;    // one configuration of a batch, for the terms
     Eigen::VectorXd error_sq;  // ||x_d - x(q)||^2 per column when the caller does not ask
+    std::vector<char> analytic;  // per term: whether residualsWithTermJacobians gave its rows
   };
   Workspace makeWorkspace() const;
 
@@ -117,6 +118,15 @@ class IkProblem {
   // same values as residuals(q, ws) for tip_frame = tipPose(robot(), q). A position goal reads
   // the translation alone: the same values for a translation equal to tipPosition(robot(), q).
   void residualsAt(const Eigen::VectorXd& q, const Eigen::Isometry3d& tip_frame, Workspace& ws) const;
+  // residualsAt(q, tip_frame, ws), with the rows of every term that has an analytic Jacobian
+  // (TermScratch::residualsAndJacobian) written to term_jac (numResiduals() - goalResiduals()
+  // rows, the terms in order; one column per variable); ws.analytic[t] says which terms did.
+  // The other terms' rows are not touched. Returns whether every term did.
+  bool residualsWithTermJacobians(const Eigen::VectorXd& q, const Eigen::Isometry3d& tip_frame, Workspace& ws,
+                                  Eigen::Ref<Eigen::MatrixXd> term_jac) const;
+  // The residuals of term t alone at q (tip: q's tip position) into out (terms()[t]->size()).
+  void termResiduals(std::size_t t, const Eigen::VectorXd& q, const Eigen::Vector3d& tip, Workspace& ws,
+                     Eigen::Ref<Eigen::VectorXd> out) const;
   Evaluation evaluate(const Eigen::VectorXd& q, Workspace& ws) const;
 
  private:

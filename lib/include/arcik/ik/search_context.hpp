@@ -97,10 +97,11 @@ class SearchContext {
 
   // The stacked residual vector r(q) (position x_d - x(q) first, then the angle residual of a
   // direction or pose goal, then the terms) and its Jacobian dr/dq: analytic for the position
-  // and the angle (tipJacobian: d(R e_i)/dq_j = w_j x R e_i), forward differences for the terms. Counts
-  // 1 + dim() evaluations for r(q) with its analytic position Jacobian (what r(q) and a forward-
-  // difference Jacobian cost), plus one per difference column when there are terms (1 + 2 dim()
-  // in all), and tracks the best like evaluate(). Returns false once the budget is spent, a stop
+  // and the angle (tipJacobian: d(R e_i)/dq_j = w_j x R e_i) and for the terms that have one
+  // (TermScratch::residualsAndJacobian: the collision penalty), forward differences for the
+  // other terms. Counts 1 + dim() evaluations for r(q) with its analytic Jacobian (what r(q)
+  // and a forward-difference Jacobian cost), plus one per difference column when a term has
+  // no analytic Jacobian (1 + 2 dim() in all), and tracks the best like evaluate(). Returns false once the budget is spent, a stop
   // condition holds or the evaluation cap cannot pay for 1 + dim() more, before r(q) (touching
   // nothing), or between the columns (the Jacobian is then incomplete; r(q) was counted and tracked).
   // `r` and `jac` are resized only when their shape differs.
@@ -145,6 +146,7 @@ class SearchContext {
   static constexpr long long kMaxPollInterval = 16;
   static constexpr double kPollNs = 250e3;
   static constexpr int kUntimedPolls = 8;
+  static constexpr double kFreshTouch = 1 << 18;  // Jacobian entries first touched between polls
   // Counts one evaluation of q (dim() values) with objective f and tracks the best.
   void record(const double* q, double f, double position_error_sq) {
     ++evaluations_;
@@ -168,6 +170,7 @@ class SearchContext {
   Matrix3X jpos_;
   Matrix6X jtip_;
   Eigen::VectorXd qh_;
+  Eigen::VectorXd term_step_;  // the terms' residuals at a difference step
   Eigen::VectorXd batch_error_sq_;
   long long evaluations_ = 0;
   long long next_poll_ = 0;      // evaluation count at which the flag and the clock are read next
