@@ -360,7 +360,7 @@ class CollisionAwareResult:
     def time_ms(self) -> float: ...
 
 def solve_collision_aware(solver: Solver, problem: IkProblem, checker: CollisionChecker, *, penalize: bool = ...,
-                          seed: int = ..., population: int = ..., iterations: int = ..., tolerance_mm: float = ...,
+                          free_attempts: int = ..., seed: int = ..., population: int = ..., iterations: int = ..., tolerance_mm: float = ...,
                           angle_tolerance_rad: float = ..., max_evaluations: int = ..., time_limit_ms: float = ...,
                           stop_at_tolerance: bool = ..., initial_guess: Optional[ArrayLike] = ...,
                           stop: Optional[StopToken] = ...) -> CollisionAwareResult: ...

@@ -210,18 +210,21 @@ void bindCollision(py::module_& m) {
 
   m.def("solve_collision_aware",
         [](const PySolver& s, const IkProblem& problem, std::shared_ptr<CollisionChecker> checker, bool penalize,
-           ARCIK_OPTION_PARAMS) {
+           int free_attempts, ARCIK_OPTION_PARAMS) {
           const OptionArgs a = ARCIK_OPTION_VALUES;
           std::shared_ptr<StopToken> own;
           std::atomic<bool>& flag = stopFlag(a.stop, own);
           const SolveOptions o = solveOptions(problem.robot(), a, flag);
           CollisionAwareResult r;
-          runReleased([&] { r = solveCollisionAware(*s.solver, problem, checker, o, penalize); }, flag);
+          runReleased([&] { r = solveCollisionAware(*s.solver, problem, checker, o, penalize, free_attempts); }, flag);
           return r;
         },
-        "solver"_a, "problem"_a, "checker"_a, py::kw_only(), "penalize"_a = true, ARCIK_OPTION_KWARGS,
+        "solver"_a, "problem"_a, "checker"_a, py::kw_only(), "penalize"_a = true, "free_attempts"_a = kFreeAttempts,
+        ARCIK_OPTION_KWARGS,
         "Solves with the collision penalty added (penalize=True) or the plain problem, then checks the result "
-        "against the checker's world. Same options as Solver.solve.");
+        "against the checker's world. With penalize and stop_at_tolerance, up to free_attempts solves without "
+        "the penalty come first, the first clear of everything by the safety margin being the result "
+        "(arcik/ik/collision_aware.hpp). Same options as Solver.solve.");
 }
 
 }  // namespace arcik::python

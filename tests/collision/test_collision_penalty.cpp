@@ -1,11 +1,17 @@
 #include <catch2/catch.hpp>
+#include <algorithm>
 #include <cmath>
+#include <string>
 
 #include "arcik/cost/closeness_term.hpp"
 #include "arcik/cost/collision_penalty.hpp"
 #include "arcik/errors.hpp"
 #include "arcik/ik/collision_aware.hpp"
 #include "arcik/ik/solvers/pso.hpp"
+#include "arcik/ik/solvers/pso_lm.hpp"
+#include "arcik/io/scene.hpp"
+#include "arcik/io/scene_setup.hpp"
+#include "arcik/seed.hpp"
 #include "arcik/kinematics/forward_kinematics.hpp"
 #include "arcik/model/presets.hpp"
 #include "collision/collision_test_util.hpp"
@@ -278,4 +284,96 @@ TEST_CASE("collision penalty: the analytic Jacobian matches central differences 
   CHECK(compared > 2000);
   CHECK(self_rows > 100);
   CHECK(kinds == 5);  // spheres, boxes, cylinders, capsules and the mesh all checked
+}
+
+TEST_CASE("collision-aware solve: rejection first, then the penalty", "[collision][penalty][rejection]") {
+  const Scene scene = loadScene(std::string(ARCIK_SOURCE_DIR) + "/scenes/paper_confined.yaml");
+  const SceneSetup setup = makeSceneSetup(scene);
+  const PsoLmSolver solver;
+  SolveOptions o = scene.solver.options;  // stop_at_tolerance
+  REQUIRE(o.stop_at_tolerance);
+  const double margin = setup.checker->options().safety_margin;
+  auto scratch = setup.checker->makeScratch();
+  std::vector<double> clearances;
+  int accepted_first = 0, accepted_later = 0;
+  for (std::uint64_t seed = 1; seed <= 40; ++seed) {
+    o.seed = seed;
+    const CollisionAwareResult r = solveCollisionAware(solver, setup.problem, setup.checker, o);
+    REQUIRE(r.success());
+    // The same as the attempts by hand: the first free solve that converges clear by the margin.
+    long long evaluations = 0;
+    bool found = false;
+    for (int k = 0; k < kFreeAttempts && !found; ++k) {
+      SolveOptions a = o;
+      a.seed = deriveSeed(seed, kFreeAttemptStream, static_cast<std::uint64_t>(k));
+      const SolveResult s = solver.solve(setup.problem, a);
+      evaluations += s.evaluations;
+      if (!s.converged()) continue;
+      setup.checker->capsuleClearances(s.q, scratch, margin, clearances);
+      if (*std::min_element(clearances.begin(), clearances.end()) < margin) continue;
+      found = true;
+      CHECK(r.ik.q == s.q);
+      (k == 0 ? accepted_first : accepted_later)++;
+    }
+    REQUIRE(found);  // this scene always finds one within the attempts
+    CHECK(r.ik.evaluations == evaluations);
+    CHECK(r.clearance_mm >= margin);
+    REQUIRE(r.ik.term_values.size() == 1);
+    CHECK(r.ik.term_values[0] == 0.0);
+  }
+  CHECK(accepted_first > 10);  // both cases occur
+  CHECK(accepted_later > 3);
+
+  // free_attempts = 0, or a fixed budget (no stop_at_tolerance): the penalised solve alone.
+  IkProblem penalised = setup.problem;
+  penalised.addTerm(std::make_shared<CollisionPenalty>(setup.checker));
+  for (const bool fixed : {false, true}) {
+    SolveOptions f = scene.solver.options;
+    f.seed = 5;
+    f.stop_at_tolerance = !fixed;
+    const CollisionAwareResult r = solveCollisionAware(solver, setup.problem, setup.checker, f, true, fixed ? 8 : 0);
+    const SolveResult direct = solver.solve(penalised, f);
+    CHECK(r.ik.q == direct.q);
+    CHECK(r.ik.evaluations == direct.evaluations);
+  }
+  CHECK_THROWS_AS(solveCollisionAware(solver, setup.problem, setup.checker, o, true, -1), ParameterError);
+}
+
+TEST_CASE("collision-aware solve: when no free solution clears the margin, the penalised solve follows",
+          "[collision][penalty][rejection]") {
+  // A margin no configuration can clear: every attempt is rejected.
+  const auto robot = std::make_shared<const Robot>(dcmSCdcr(5.0));
+  const Eigen::VectorXd q0 = (Eigen::VectorXd(4) << 0.9, -0.6, 0.8, 0.5).finished();
+  const Eigen::Vector3d target = tipPosition(*robot, q0);
+  auto world = std::make_shared<CollisionWorld>(std::vector<Obstacle>{Obstacle::sphere(Eigen::Vector3d(150, 0, 0), 20.0)});
+  CollisionOptions co;
+  co.safety_margin = 1000.0;
+  auto checker = std::make_shared<const CollisionChecker>(robot, world, co);
+  const IkProblem problem(robot, target);
+  IkProblem penalised = problem;
+  penalised.addTerm(std::make_shared<CollisionPenalty>(checker));
+  SolveOptions o;
+  o.stop_at_tolerance = true;
+  o.tolerance_mm = 0.01;
+  o.iterations = 20;
+  const PsoLmSolver solver;
+  for (std::uint64_t seed = 1; seed <= 5; ++seed) {
+    o.seed = seed;
+    const CollisionAwareResult r = solveCollisionAware(solver, problem, checker, o, true, 3);
+    long long attempts = 0;
+    for (int k = 0; k < 3; ++k) {
+      SolveOptions a = o;
+      a.seed = deriveSeed(seed, kFreeAttemptStream, static_cast<std::uint64_t>(k));
+      attempts += solver.solve(problem, a).evaluations;
+    }
+    const SolveResult direct = solver.solve(penalised, o);
+    CHECK(r.ik.q == direct.q);
+    CHECK(r.ik.evaluations == attempts + direct.evaluations);
+    // A cap is shared, the attempts taking at most half, and never exceeded.
+    SolveOptions capped = o;
+    capped.max_evaluations = 300;
+    const CollisionAwareResult c = solveCollisionAware(solver, problem, checker, capped, true, 8);
+    CHECK(c.ik.evaluations <= 300);
+    CHECK(c.ik.evaluations > 150);
+  }
 }

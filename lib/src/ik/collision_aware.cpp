@@ -1,9 +1,12 @@
 #include "arcik/ik/collision_aware.hpp"
 
+#include <algorithm>
 #include <cstdio>
+#include <vector>
 
 #include "arcik/cost/collision_penalty.hpp"
 #include "arcik/errors.hpp"
+#include "arcik/seed.hpp"
 
 namespace arcik {
 
@@ -28,18 +31,62 @@ void requireSameRobot(const IkProblem& problem, const CollisionChecker& checker,
 
 CollisionAwareResult solveCollisionAware(const Solver& solver, const IkProblem& problem,
                                          std::shared_ptr<const CollisionChecker> checker,
-                                         const SolveOptions& options, bool penalize) {
+                                         const SolveOptions& options, bool penalize, int free_attempts) {
   if (!checker) throw ParameterError("checker", "must not be null");
   requireSameRobot(problem, *checker);
+  require(free_attempts >= 0, "free_attempts", "must be >= 0 (0: the penalised solve alone)");
   CollisionAwareResult r;
+  auto scratch = checker->makeScratch();
   if (penalize) {
-    IkProblem p = problem;
-    p.addTerm(std::make_shared<CollisionPenalty>(checker));
-    r.ik = solver.solve(p, options);
+    long long evaluations = 0;
+    double time_ms = 0.0;
+    bool found = false, cancelled = false;
+    if (options.stop_at_tolerance) {
+      const double margin = checker->options().safety_margin;
+      std::vector<double> clearances;
+      SolveOptions o = options;
+      for (int k = 0; k < free_attempts; ++k) {
+        // The attempts and the penalised solve share the budget: the attempts take at most half.
+        if (options.max_evaluations > 0) {
+          o.max_evaluations = options.max_evaluations / 2 - evaluations;
+          if (o.max_evaluations <= 0) break;
+        }
+        if (options.time_limit_ms > 0.0) {
+          o.time_limit_ms = 0.5 * options.time_limit_ms - time_ms;
+          if (!(o.time_limit_ms > 0.0)) break;
+        }
+        o.seed = deriveSeed(options.seed, kFreeAttemptStream, static_cast<std::uint64_t>(k));
+        SolveResult attempt = solver.solve(problem, o);
+        evaluations += attempt.evaluations;
+        time_ms += attempt.time_ms;
+        cancelled = attempt.status == SolveStatus::Cancelled;
+        bool clear = false;
+        if (attempt.converged()) {
+          // Every capsule at least the margin from everything: the penalty's residuals are 0.
+          checker->capsuleClearances(attempt.q, scratch, margin, clearances);
+          clear = std::all_of(clearances.begin(), clearances.end(), [&](double d) { return d >= margin; });
+        }
+        if (clear || cancelled) {
+          r.ik = std::move(attempt);
+          if (clear) r.ik.term_values.push_back(0.0);
+          found = true;
+          break;
+        }
+      }
+    }
+    if (!found) {
+      IkProblem p = problem;
+      p.addTerm(std::make_shared<CollisionPenalty>(checker));
+      SolveOptions o = options;
+      if (options.max_evaluations > 0) o.max_evaluations = options.max_evaluations - evaluations;
+      if (options.time_limit_ms > 0.0) o.time_limit_ms = std::max(1e-3, options.time_limit_ms - time_ms);
+      r.ik = solver.solve(p, o);
+    }
+    r.ik.evaluations += found ? evaluations - r.ik.evaluations : evaluations;
+    r.ik.time_ms += found ? time_ms - r.ik.time_ms : time_ms;
   } else {
     r.ik = solver.solve(problem, options);
   }
-  auto scratch = checker->makeScratch();
   r.closest = checker->closestPair(r.ik.q, scratch);
   r.clearance_mm = r.closest.distance;
   r.collision_free = r.clearance_mm > 0.0;

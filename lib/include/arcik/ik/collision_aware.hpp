@@ -5,6 +5,7 @@
 //
 // Needs the collision layer (FCL): part of arcik's collision component, not of the IK core.
 
+#include <cstdint>
 #include <memory>
 
 #include "arcik/collision/collision_world.hpp"
@@ -31,14 +32,34 @@ struct CollisionAwareResult {
   bool success() const { return status == CollisionAwareStatus::Success; }
 };
 
+// The default number of penalty-free attempts of solveCollisionAware.
+constexpr int kFreeAttempts = 8;
+
 // `penalize`: add a CollisionPenalty built on `checker` to (a copy of) the problem, so the
 // search avoids obstacles; otherwise solve the plain problem and only check the result.
+//
+// Rejection first. With `penalize` and options.stop_at_tolerance (a solve that wants the first
+// solution, not a fixed budget), up to `free_attempts` solves of the problem without the
+// penalty come first, attempt k with the seed deriveSeed(options.seed, kFreeAttemptStream, k).
+// The first that converges with every capsule clear of the obstacles and of itself by the
+// safety margin is the result: the penalty is 0 there, so it is a converged solution of the
+// penalised problem too (term_values gets the penalty's 0). Such a solve costs a few free IK
+// solves and one clearance query, where the penalised search queries the clearances at every
+// evaluation. Otherwise the penalised solve with options.seed follows, as with
+// free_attempts = 0. The result's evaluations and time count every attempt; the attempts use
+// at most half of options.max_evaluations and time_limit_ms, the penalised solve the rest, and
+// a cancelled attempt (options.stop) ends the call with its result.
+//
 // Throws ParameterError when the checker is null or belongs to another robot object than the
-// problem (problem.robotPtr() != checker->robotPtr(): build both from one shared robot).
+// problem (problem.robotPtr() != checker->robotPtr(): build both from one shared robot), or
+// free_attempts < 0.
 // Thread safety: reentrant; solver, problem and checker are only read (each call has its own scratch).
 CollisionAwareResult solveCollisionAware(const Solver& solver, const IkProblem& problem,
                                          std::shared_ptr<const CollisionChecker> checker,
-                                         const SolveOptions& options, bool penalize = true);
+                                         const SolveOptions& options, bool penalize = true,
+                                         int free_attempts = kFreeAttempts);
+// The seed stream of the penalty-free attempts (arcik/seed.hpp).
+constexpr std::uint64_t kFreeAttemptStream = 0x66726565;  // "free"
 
 // Throws ParameterError(field, ...) unless the problem and the checker share one robot object.
 void requireSameRobot(const IkProblem& problem, const CollisionChecker& checker, const char* field = "checker");
