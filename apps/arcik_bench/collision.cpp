@@ -2,6 +2,7 @@
 // scene (many seeds), and on random worlds of 2 to 10,000 spheres around one solvable target (ten
 // worlds of 1000), to see how the cost grows with the number of obstacles: evaluations per solve
 // and cost per evaluation apart.
+#include <algorithm>
 #include <cmath>
 #include <functional>
 #include <string>
@@ -26,12 +27,12 @@ struct Outcome {
 };
 
 Outcome solveMany(const Solver& solver, const IkProblem& problem, const std::shared_ptr<const CollisionChecker>& checker,
-                  SolveOptions o, int runs, std::uint64_t seed) {
+                  SolveOptions o, int runs, std::uint64_t seed, int free_attempts = kFreeAttempts) {
   Outcome out;
   for (int i = 0; i < runs; ++i) {
     o.seed = batchSeed(seed, static_cast<std::size_t>(i));
     const double t0 = nowNs();
-    const CollisionAwareResult r = solveCollisionAware(solver, problem, checker, o, true);
+    const CollisionAwareResult r = solveCollisionAware(solver, problem, checker, o, true, free_attempts);
     out.times.push_back(nowNs() - t0);
     out.successes += r.success() ? 1 : 0;
     ++out.runs;
@@ -65,16 +66,27 @@ void runCollision(Context& ctx) {
   const SceneSetup setup = makeSceneSetup(scene);
   const int seeds = ctx.smoke ? 20 : 1000;
   const Outcome confined = solveMany(*solver, setup.problem, setup.checker, scene.solver.options, seeds, ctx.seed);
+  // The same seeds with the penalised search alone (free_attempts = 0), the previous strategy.
+  const Outcome penalty_only =
+      solveMany(*solver, setup.problem, setup.checker, scene.solver.options, seeds, ctx.seed, 0);
   const double rate = static_cast<double>(confined.successes) / confined.runs, tm = median(confined.times);
+  const double p99 = percentile(confined.times, 99);
   emit("Confined scene (`scenes/paper_confined.yaml`: 2 spheres of 80 mm, robot radius 10 mm, goal [40, 100, 180] "
-       "mm within 0.01 mm, pso_lm with the penalty), " + std::to_string(seeds) + " seeds:\n\n");
-  Table t({"seeds", "collision-free within 0.01 mm", "median time", "p90 time", "p99 time"});
-  t.row({std::to_string(seeds), fmt("%.1f %%", 100.0 * rate), duration(tm), duration(percentile(confined.times, 90)),
-         duration(percentile(confined.times, 99))});
+       "mm within 0.01 mm, pso_lm, solveCollisionAware: up to 8 free solves first, then the penalty; and the "
+       "penalty alone), " + std::to_string(seeds) + " seeds:\n\n");
+  Table t({"strategy", "seeds", "collision-free within 0.01 mm", "median time", "p90 time", "p99 time", "max time"});
+  for (const auto& [name, o] : {std::pair<const char*, const Outcome*>{"rejection first", &confined},
+                                {"penalty alone", &penalty_only}})
+    t.row({name, std::to_string(seeds), fmt("%.1f %%", 100.0 * o->successes / o->runs), duration(median(o->times)),
+           duration(percentile(o->times, 90)), duration(percentile(o->times, 99)),
+           duration(*std::max_element(o->times.begin(), o->times.end()))});
   emit(t.markdown() + "\n");
   ctx.target("collision-aware, confined scene: >= 99% of seeds collision-free within 0.01 mm", fmt("%.1f %%", 100.0 * rate),
              rate >= 0.99);
   ctx.target("collision-aware, confined scene: median <= 1 ms", duration(tm), tm <= 1e6);
+  ctx.target("collision-aware, confined scene: median <= 50 us", duration(tm), tm <= 50e3);
+  ctx.target("collision-aware, confined scene: p99 <= 1 ms", duration(p99), p99 <= 1e6);
+  ctx.target("collision-aware, confined scene: p99 <= 4x the median", fmt("%.2fx", p99 / tm), p99 <= 4.0 * tm);
 
   // Random worlds around one reachable target.
   const auto robot_ptr = std::make_shared<const Robot>(dcmSCdcr(5.0));
@@ -174,8 +186,8 @@ void runCollision(Context& ctx) {
                                               {"times_ns", r.times}});
   }
   emit("Random worlds: n spheres of radius 2-6 mm in a 600 x 600 x 420 mm box, none within 8 mm of the backbone of "
-       "theta = [0.9, 1.2, -1.4, 1.0] (robot radius 5 mm), whose tip is the target; pso_lm (200 iterations) with the "
-       "penalty, " + std::to_string(runs) + " seeds each, in " + std::to_string(rounds) +
+       "theta = [0.9, 1.2, -1.4, 1.0] (robot radius 5 mm), whose tip is the target; pso_lm (200 iterations), "
+       "solveCollisionAware (free solves first, then the penalty), " + std::to_string(runs) + " seeds each, in " + std::to_string(rounds) +
        " rounds interleaved across the worlds. Time per evaluation: the solves' total time over their evaluations; "
        "penalty query: capsuleClearances at the margin alone, median over interleaved samples on 1000 random "
        "configurations. Baseline (2 spheres): " + fmt("%.1f", base_evals) + " evaluations per solve.\n\n");
