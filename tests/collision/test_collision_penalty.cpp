@@ -15,6 +15,7 @@
 #include "arcik/kinematics/forward_kinematics.hpp"
 #include "arcik/model/presets.hpp"
 #include "collision/collision_test_util.hpp"
+#include "support/test_robots.hpp"
 
 using namespace arcik;
 using namespace arcik::testing;
@@ -171,22 +172,6 @@ namespace {
 
 // Robots for the Jacobian checks: the paper's robot (tube radius 5), one with free planes,
 // extensible sections and a placed base, and a long one that curls onto itself (self pairs).
-Robot extensibleOnPlacedBase() {
-  std::vector<Section> s(3);
-  for (auto& x : s) {
-    x.length = 120.0;
-    x.length_free = true;
-    x.length_min = 60.0;
-    x.length_max = 180.0;
-    x.phi_free = true;
-    x.radius = 6.0;
-  }
-  Eigen::Isometry3d base = Eigen::Isometry3d::Identity();
-  base.translate(Eigen::Vector3d(20.0, -10.0, 5.0));
-  base.rotate(Eigen::AngleAxisd(0.3, Eigen::Vector3d(1.0, 0.5, 0.0).normalized()));
-  return Robot(s, "extensible3", RotationConvention::webster_jones, base);
-}
-
 Robot curlingRobot() {
   std::vector<Section> s(6);
   for (std::size_t k = 0; k < s.size(); ++k) {
@@ -208,8 +193,11 @@ TEST_CASE("collision penalty: the analytic Jacobian matches central differences 
     int obstacles;
     std::uint64_t seed;
   };
-  const std::vector<Case> cases = {{dcmSCdcr(5.0), 60, 11}, {dcmSCdcr(5.0), 200, 12},
-                                   {extensibleOnPlacedBase(), 80, 13}, {curlingRobot(), 0, 14}};
+  const std::vector<Case> cases = {
+      {dcmSCdcr(5.0), 60, 11},
+      {dcmSCdcr(5.0), 200, 12},
+      {extensibleOnPlacedBase(120.0, 60.0, 180.0, Eigen::Vector3d(20.0, -10.0, 5.0), 6.0), 80, 13},
+      {curlingRobot(), 0, 14}};
   int compared = 0, self_rows = 0, kinds = 0;
   std::vector<int> by_shape(5, 0);
   for (const Case& k : cases) {

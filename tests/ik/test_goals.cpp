@@ -16,6 +16,7 @@
 #include "arcik/ik/solvers/pso_lm.hpp"
 #include "arcik/kinematics/forward_kinematics.hpp"
 #include "arcik/model/presets.hpp"
+#include "support/test_robots.hpp"
 
 using namespace arcik;
 
@@ -32,20 +33,7 @@ Robot freePhiPaper() {
 }
 
 // Three extensible sections of 150-550 mm with free planes (9 variables) on a placed base.
-Robot extensible3() {
-  std::vector<Section> s(3);
-  for (auto& x : s) {
-    x.length = 300.0;
-    x.length_free = true;
-    x.length_min = 150.0;
-    x.length_max = 550.0;
-    x.phi_free = true;
-  }
-  Eigen::Isometry3d base = Eigen::Isometry3d::Identity();
-  base.translate(Eigen::Vector3d(100.0, -50.0, 20.0));
-  base.rotate(Eigen::AngleAxisd(0.3, Eigen::Vector3d(1.0, 0.5, 0.0).normalized()));
-  return Robot(s, "extensible3", RotationConvention::webster_jones, base);
-}
+Robot extensible3() { return testing::extensibleOnPlacedBase(300.0, 150.0, 550.0, Eigen::Vector3d(100.0, -50.0, 20.0)); }
 
 Eigen::VectorXd randomConfiguration(const Robot& robot, Rng& rng) {
   Eigen::VectorXd q(robot.numVariables());
