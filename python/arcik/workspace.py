@@ -272,7 +272,7 @@ def run_chunk(source, grid_spec, start, stop, options, reach=None, within=None):
         usable = out["collision_free"] if checker is not None else out["reachable"]
         cells = np.flatnonzero(usable)
         if cells.size:
-            # Direction i of cell c has the seed batch_seed(derive_seed(seed, STREAM_DEX, c), i), the
+            # Direction i of cell j = start + c has the seed batch_seed(derive_seed(seed, STREAM_DEX, j), i), the
             # seed a batch of that cell alone would give it; all cells are one batch, so that no
             # thread waits for the slowest direction of a cell.
             goals, seeds = [], []

@@ -1,5 +1,6 @@
 #include <catch2/catch.hpp>
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <string>
 
@@ -363,5 +364,26 @@ TEST_CASE("collision-aware solve: when no free solution clears the margin, the p
     const CollisionAwareResult c = solveCollisionAware(solver, problem, checker, capped, true, 8);
     CHECK(c.ik.evaluations <= 300);
     CHECK(c.ik.evaluations > 150);
+  }
+  // A goal out of reach: the first attempt does not converge and ends the attempts.
+  const IkProblem far(robot, Eigen::Vector3d(0, 0, 500));
+  IkProblem far_penalised = far;
+  far_penalised.addTerm(std::make_shared<CollisionPenalty>(checker));
+  o.seed = 7;
+  const CollisionAwareResult r = solveCollisionAware(solver, far, checker, o, true, 8);
+  SolveOptions a = o;
+  a.seed = deriveSeed(7, kFreeAttemptStream, 0);
+  const SolveResult first = solver.solve(far, a), direct = solver.solve(far_penalised, o);
+  CHECK(!first.converged());
+  CHECK(r.ik.evaluations == first.evaluations + direct.evaluations);
+  CHECK(r.ik.q == direct.q);
+  // Cancelled before it starts: the penalty's value is reported as by the penalised solve.
+  std::atomic<bool> stop{true};
+  SolveOptions cancelled = o;
+  cancelled.stop = &stop;
+  for (const int attempts : {8, 0}) {
+    const CollisionAwareResult x = solveCollisionAware(solver, problem, checker, cancelled, true, attempts);
+    CHECK(x.ik.status == SolveStatus::Cancelled);
+    CHECK(x.ik.term_values.size() == 1);
   }
 }

@@ -60,15 +60,24 @@ CollisionAwareResult solveCollisionAware(const Solver& solver, const IkProblem& 
         evaluations += attempt.evaluations;
         time_ms += attempt.time_ms;
         cancelled = attempt.status == SolveStatus::Cancelled;
+        // A goal the free problem cannot reach the penalised one cannot either: no more
+        // attempts, the penalised solve reports the best residual it finds.
+        if (!attempt.converged() && !cancelled) break;
         bool clear = false;
-        if (attempt.converged()) {
+        if (!cancelled) {
           // Every capsule at least the margin from everything: the penalty's residuals are 0.
           checker->capsuleClearances(attempt.q, scratch, margin, clearances);
           clear = std::all_of(clearances.begin(), clearances.end(), [&](double d) { return d >= margin; });
         }
         if (clear || cancelled) {
           r.ik = std::move(attempt);
-          if (clear) r.ik.term_values.push_back(0.0);
+          // The penalised problem's objective and term values at q (the penalty is 0 when clear).
+          const CollisionPenalty penalty(checker);
+          Eigen::VectorXd residuals(penalty.size());
+          penalty.residuals(r.ik.q, r.ik.tip, residuals);
+          const double value = 0.5 * residuals.squaredNorm();
+          r.ik.term_values.push_back(value);
+          r.ik.objective += value;
           found = true;
           break;
         }

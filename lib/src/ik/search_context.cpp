@@ -195,6 +195,12 @@ bool SearchContext::residualsAndJacobian(const Eigen::VectorXd& q, Eigen::Vector
   bool differences = false;
   if (m == g) {
     problem_.residualsAt(q, frame, ws_);
+  } else if (n > kMaxAnalyticTermVariables) {
+    // A term's Jacobian is one call, which cannot poll: on long robots its cost (up to every
+    // capsule times every variable) would delay a stop. Differences, polled column by column.
+    problem_.residualsAt(q, frame, ws_);
+    ws_.analytic.assign(problem_.terms().size(), 0);
+    differences = true;
   } else {
     differences = !problem_.residualsWithTermJacobians(q, frame, ws_, jac.bottomRows(m - g));
   }

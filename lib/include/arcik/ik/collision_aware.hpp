@@ -45,10 +45,13 @@ constexpr int kFreeAttempts = 8;
 // safety margin is the result: the penalty is 0 there, so it is a converged solution of the
 // penalised problem too (term_values gets the penalty's 0). Such a solve costs a few free IK
 // solves and one clearance query, where the penalised search queries the clearances at every
-// evaluation. Otherwise the penalised solve with options.seed follows, as with
-// free_attempts = 0. The result's evaluations and time count every attempt; the attempts use
-// at most half of options.max_evaluations and time_limit_ms, the penalised solve the rest, and
-// a cancelled attempt (options.stop) ends the call with its result.
+// evaluation. An attempt that does not converge ends the attempts (the goal is out of the free
+// problem's reach too). Otherwise, and when no attempt clears, the penalised solve with
+// options.seed follows: the result of free_attempts = 0 when there is no evaluation cap or
+// time limit; with one, the attempts use at most half of it and the penalised solve the rest.
+// The result's evaluations and time_ms count every attempt; its iterations and history are
+// its last solve's. A cancelled attempt (options.stop) ends the call with its result, the
+// penalty's value added to its objective and term_values.
 //
 // Throws ParameterError when the checker is null or belongs to another robot object than the
 // problem (problem.robotPtr() != checker->robotPtr(): build both from one shared robot), or

@@ -98,8 +98,8 @@ class SearchContext {
   // The stacked residual vector r(q) (position x_d - x(q) first, then the angle residual of a
   // direction or pose goal, then the terms) and its Jacobian dr/dq: analytic for the position
   // and the angle (tipJacobian: d(R e_i)/dq_j = w_j x R e_i) and for the terms that have one
-  // (TermScratch::residualsAndJacobian: the collision penalty), forward differences for the
-  // other terms. Counts 1 + dim() evaluations for r(q) with its analytic Jacobian (what r(q)
+  // (TermScratch::residualsAndJacobian: the collision penalty; up to kMaxAnalyticTermVariables
+  // variables, since that one call cannot poll), forward differences for the other terms. Counts 1 + dim() evaluations for r(q) with its analytic Jacobian (what r(q)
   // and a forward-difference Jacobian cost), plus one per difference column when a term has
   // no analytic Jacobian (1 + 2 dim() in all), and tracks the best like evaluate(). Returns false once the budget is spent, a stop
   // condition holds or the evaluation cap cannot pay for 1 + dim() more, before r(q) (touching
@@ -147,6 +147,8 @@ class SearchContext {
   static constexpr double kPollNs = 250e3;
   static constexpr int kUntimedPolls = 8;
   static constexpr double kFreshTouch = 1 << 18;  // Jacobian entries first touched between polls
+  // Up to this many variables the terms' analytic Jacobians are used (residualsAndJacobian).
+  static constexpr int kMaxAnalyticTermVariables = 64;
   // Counts one evaluation of q (dim() values) with objective f and tracks the best.
   void record(const double* q, double f, double position_error_sq) {
     ++evaluations_;
