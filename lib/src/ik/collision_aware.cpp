@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cstdio>
-#include <vector>
 
 #include "arcik/cost/collision_penalty.hpp"
 #include "arcik/errors.hpp"
@@ -38,12 +37,13 @@ CollisionAwareResult solveCollisionAware(const Solver& solver, const IkProblem& 
   CollisionAwareResult r;
   auto scratch = checker->makeScratch();
   if (penalize) {
+    const auto penalty = std::make_shared<CollisionPenalty>(checker);
     long long evaluations = 0;
     double time_ms = 0.0;
-    bool found = false, cancelled = false;
+    bool found = false;
     if (options.stop_at_tolerance) {
-      const double margin = checker->options().safety_margin;
-      std::vector<double> clearances;
+      const auto penalty_scratch = penalty->makeScratch();
+      Eigen::VectorXd residuals(penalty->size());
       SolveOptions o = options;
       for (int k = 0; k < free_attempts; ++k) {
         // The attempts and the penalised solve share the budget: the attempts take at most half.
@@ -59,25 +59,20 @@ CollisionAwareResult solveCollisionAware(const Solver& solver, const IkProblem& 
         SolveResult attempt = solver.solve(problem, o);
         evaluations += attempt.evaluations;
         time_ms += attempt.time_ms;
-        cancelled = attempt.status == SolveStatus::Cancelled;
+        const bool cancelled = attempt.status == SolveStatus::Cancelled;
         // A goal the free problem cannot reach the penalised one cannot either: no more
         // attempts, the penalised solve reports the best residual it finds.
         if (!attempt.converged() && !cancelled) break;
-        bool clear = false;
-        if (!cancelled) {
-          // Every capsule at least the margin from everything: the penalty's residuals are 0.
-          checker->capsuleClearances(attempt.q, scratch, margin, clearances);
-          clear = std::all_of(clearances.begin(), clearances.end(), [&](double d) { return d >= margin; });
-        }
-        if (clear || cancelled) {
+        // The penalty at q: all its residuals are 0 exactly when every capsule clears
+        // everything by the margin.
+        penalty_scratch->residuals(attempt.q, attempt.tip, residuals);
+        if (cancelled || residuals.isZero(0.0)) {
           r.ik = std::move(attempt);
-          // The penalised problem's objective and term values at q (the penalty is 0 when clear).
-          const CollisionPenalty penalty(checker);
-          Eigen::VectorXd residuals(penalty.size());
-          penalty.residuals(r.ik.q, r.ik.tip, residuals);
           const double value = 0.5 * residuals.squaredNorm();
           r.ik.term_values.push_back(value);
           r.ik.objective += value;
+          r.ik.evaluations = evaluations;
+          r.ik.time_ms = time_ms;
           found = true;
           break;
         }
@@ -85,14 +80,14 @@ CollisionAwareResult solveCollisionAware(const Solver& solver, const IkProblem& 
     }
     if (!found) {
       IkProblem p = problem;
-      p.addTerm(std::make_shared<CollisionPenalty>(checker));
+      p.addTerm(penalty);
       SolveOptions o = options;
       if (options.max_evaluations > 0) o.max_evaluations = options.max_evaluations - evaluations;
       if (options.time_limit_ms > 0.0) o.time_limit_ms = std::max(1e-3, options.time_limit_ms - time_ms);
       r.ik = solver.solve(p, o);
+      r.ik.evaluations += evaluations;
+      r.ik.time_ms += time_ms;
     }
-    r.ik.evaluations += found ? evaluations - r.ik.evaluations : evaluations;
-    r.ik.time_ms += found ? time_ms - r.ik.time_ms : time_ms;
   } else {
     r.ik = solver.solve(problem, options);
   }

@@ -220,11 +220,15 @@ void IkProblem::residualsAt(const Eigen::VectorXd& q, const Eigen::Isometry3d& t
   residualsAt(q, tip_frame.translation(), tip_frame.linear(), ws);
 }
 
-void IkProblem::residualsAt(const Eigen::VectorXd& q, const Eigen::Vector3d& tip, const Eigen::Matrix3d& rotation,
-                            Workspace& ws) const {
+void IkProblem::goalResidualsAt(const Eigen::Vector3d& tip, const Eigen::Matrix3d& rotation, Workspace& ws) const {
   if (ws.residuals.size() != num_residuals_) ws.residuals.setZero(num_residuals_);
   if (goal_.hasAngle()) angleResidual(rotation, ws.residuals.data() + 3);
   ws.residuals.head<3>() = positionResidual(goal_.position, tip);
+}
+
+void IkProblem::residualsAt(const Eigen::VectorXd& q, const Eigen::Vector3d& tip, const Eigen::Matrix3d& rotation,
+                            Workspace& ws) const {
+  goalResidualsAt(tip, rotation, ws);
   int offset = goal_residuals_;
   for (std::size_t i = 0; i < terms_.size(); ++i) {
     const int m = terms_[i]->size();
@@ -235,10 +239,8 @@ void IkProblem::residualsAt(const Eigen::VectorXd& q, const Eigen::Vector3d& tip
 
 bool IkProblem::residualsWithTermJacobians(const Eigen::VectorXd& q, const Eigen::Isometry3d& tip_frame, Workspace& ws,
                                            Eigen::Ref<Eigen::MatrixXd> term_jac) const {
-  if (ws.residuals.size() != num_residuals_) ws.residuals.setZero(num_residuals_);
   const Eigen::Vector3d tip = tip_frame.translation();
-  if (goal_.hasAngle()) angleResidual(tip_frame.linear(), ws.residuals.data() + 3);
-  ws.residuals.head<3>() = positionResidual(goal_.position, tip);
+  goalResidualsAt(tip, tip_frame.linear(), ws);
   ws.analytic.assign(terms_.size(), 0);
   bool all = true;
   int offset = goal_residuals_;

@@ -156,7 +156,7 @@ bool SearchContext::residualsAndJacobian(const Eigen::VectorXd& q, Eigen::Vector
     jac.resize(m_rows, n);
     // A term's analytic Jacobian writes its rows at once: a fresh matrix of a long robot (tens
     // of MB) is first touched here, page by page, between polls.
-    if (m > g && static_cast<double>(m_rows) * n > kFreshTouch) {
+    if (m > g && n <= kMaxAnalyticTermVariables && static_cast<double>(m_rows) * n > kFreshTouch) {
       for (int j = 0; j < n; ++j) {
         if (j % 16 == 0 && !keepGoing()) return false;
         jac.col(j).setZero();

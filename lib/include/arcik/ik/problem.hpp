@@ -139,6 +139,8 @@ class IkProblem {
 
   // residuals() that also returns the tip frame's rotation, computed once with the residuals.
   Eigen::Vector3d residualsAndRotation(const Eigen::VectorXd& q, Workspace& ws, Eigen::Matrix3d& rotation) const;
+  // The goal's residuals (position, angle) into ws.residuals, sized to numResiduals().
+  void goalResidualsAt(const Eigen::Vector3d& tip, const Eigen::Matrix3d& rotation, Workspace& ws) const;
   // residuals() from the tip position and (angle goals only) the tip rotation.
   void residualsAt(const Eigen::VectorXd& q, const Eigen::Vector3d& tip, const Eigen::Matrix3d& rotation,
                    Workspace& ws) const;
