@@ -29,7 +29,7 @@ SETS = [("pose_position", "position goals (DCM-S-CDCR, 4 variables)"),
         ("pose_6dof", "6-DoF goals (free planes, 8 variables)")]
 STYLE = {"arcik pso_lm": dict(color="tab:blue", lw=2.2),
          "arcik lm": dict(color="tab:green", lw=1.4),
-         "arcik pso_lm, previous defaults": dict(color="tab:blue", lw=1.4, ls="--"),
+         "arcik pso_lm, uniform restarts": dict(color="tab:blue", lw=1.4, ls="--"),
          "NLopt LD_LBFGS": dict(color="tab:red", lw=1.6),
          "Ceres LM": dict(color="tab:orange", lw=1.4)}
 

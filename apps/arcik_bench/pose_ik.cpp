@@ -252,11 +252,10 @@ void runPoseSet(Context& ctx, const PoseSet& set) {
   std::vector<std::pair<std::string, PoseMethod>> methods;
   methods.emplace_back("arcik pso_lm", arcikPoseMethod("pso_lm", set.robot, goals, ctx.seed));
   methods.emplace_back("arcik lm", arcikPoseMethod("lm", set.robot, goals, ctx.seed));
-  // pso_lm as it was before its local runs ended early (docs/solvers.md, "Runs that will not
-  // converge end early"): the tests off, a polish every second swarm iteration.
-  methods.emplace_back("arcik pso_lm, previous defaults",
-                       arcikPoseMethod("pso_lm", set.robot, goals, ctx.seed,
-                                       {{"lm.stall_iterations", 0}, {"lm.gradient_tolerance", 0.0}, {"polish_every", 2}}));
+  // pso_lm as it was before its restarts polished the best of a sample (docs/solvers.md,
+  // "Restarts"): every restart from one uniform point.
+  methods.emplace_back("arcik pso_lm, uniform restarts",
+                       arcikPoseMethod("pso_lm", set.robot, goals, ctx.seed, {{"restart_samples", 1}}));
   // Both peers draw the same starts (seeds batchSeed(seed + 1, i)).
   std::size_t reference = 0;
 #ifdef ARCIK_BENCH_HAVE_NLOPT

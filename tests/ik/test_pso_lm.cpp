@@ -8,6 +8,7 @@
 #include "arcik/ik/rng.hpp"
 #include "arcik/kinematics/forward_kinematics.hpp"
 #include "arcik/model/presets.hpp"
+#include "ik/solvers/restarts.hpp"
 
 using namespace arcik;
 
@@ -155,8 +156,16 @@ TEST_CASE("lm and pso_lm evaluations equal a hand count", "[solver][lm][pso_lm]"
   PsoLmParams hp;
   hp.lm = one_step;
   hp.polish_every = 1;
+  hp.restart_samples = 1;  // a restart from one uniform point evaluates nothing before its polish
   CHECK(PsoLmSolver(hp).solve(plain, o).evaluations == 7 + 2 * jac + 3 * (7 + 2 * jac));
   CHECK(PsoLmSolver(hp).solve(with_term, o).evaluations == 7 + 2 * jac_term + 3 * (7 + 2 * jac_term));
+  // Restarts from the best of 5 points add 5 each: the first and third restarts of at most 3.
+  {
+    PsoLmParams sampled = hp;
+    sampled.restart_samples = 5;
+    const long long extra = PsoLmSolver(sampled).solve(plain, o).evaluations - (7 + 2 * jac + 3 * (7 + 2 * jac));
+    CHECK((extra == 0 || extra == 5 || extra == 10));
+  }
   // The same counts with stop_at_tolerance (the tolerance is not reached).
   o.stop_at_tolerance = true;
   CHECK(LmSolver(one_step).solve(plain, o).evaluations == 1 + 3 * 2 * jac);
@@ -269,4 +278,115 @@ TEST_CASE("the tests keep runs that start at a saddle", "[solver][lm]") {
   }
   CHECK(converging > 50);
   CHECK(lost == 0);
+}
+
+// ------------------------------------------------------------------------------------ restarts
+
+namespace {
+double rangeDistance(const Eigen::VectorXd& a, const Eigen::VectorXd& b, const Robot& robot) {
+  return ((a - b).array() / (robot.upperBounds() - robot.lowerBounds()).array()).matrix().norm();
+}
+}  // namespace
+
+// The rule, replayed with a second context of the same seed (the same random stream): the first
+// restart draws restart_samples uniform points and starts from the best one outside the
+// exclusion of every minimum recorded; the second is the next uniform point; the third samples
+// again; with every sample point excluded, the best of them.
+TEST_CASE("a restart starts from the best sample point away from the minima, every other one from a uniform point",
+          "[solver][pso_lm]") {
+  const Robot robot = dcmSCdcr();
+  const IkProblem problem(robot, kPaperTarget);
+  SolveOptions o;
+  o.seed = 5;
+  PsoLmParams p;
+  p.restart_samples = 12;
+  p.restart_exclusion = 0.3;
+  SearchContext actual(problem, o), replay(problem, o);
+  detail::Restarts restarts(actual, p);
+  auto sample = [&](Eigen::MatrixXd& x, Eigen::VectorXd& f) {
+    x.resize(4, p.restart_samples);
+    f.resize(p.restart_samples);
+    for (int i = 0; i < p.restart_samples; ++i) {
+      replay.randomPoint(x.col(i));
+      f[i] = replay.evaluate(x.col(i));
+    }
+  };
+  Eigen::MatrixXd x;
+  Eigen::VectorXd f;
+  sample(x, f);
+  int best = 0;
+  f.minCoeff(&best);
+  // Minima at the sample's best point: it and its neighbours within 0.3 range units are skipped.
+  restarts.addMinimum(x.col(best));
+  int expected = -1, skipped = 0;
+  for (int i = 0; i < p.restart_samples; ++i) {
+    if (rangeDistance(x.col(i), x.col(best), robot) < p.restart_exclusion) {
+      ++skipped;
+      continue;
+    }
+    if (expected < 0 || f[i] < f[expected]) expected = i;
+  }
+  REQUIRE(expected >= 0);
+  CHECK(skipped >= 1);
+  Eigen::VectorXd q(4);
+  restarts.start(q);
+  CHECK(q == x.col(expected));
+  CHECK(rangeDistance(q, x.col(best), robot) >= p.restart_exclusion);
+  // The second restart: the next uniform point.
+  Eigen::VectorXd u(4);
+  replay.randomPoint(u);
+  restarts.start(q);
+  CHECK(q == u);
+  // The third: a new sample, every point of which is a recorded minimum: the best of them.
+  {
+    SearchContext look_ahead(problem, o);
+    // Advance a copy of the stream to the third restart's sample: 12 + 1 draws of 4 values.
+    Eigen::VectorXd skip(4);
+    for (int i = 0; i < p.restart_samples + 1; ++i) look_ahead.randomPoint(skip);
+    for (int i = 0; i < p.restart_samples; ++i) {
+      look_ahead.randomPoint(skip);
+      restarts.addMinimum(skip);
+    }
+  }
+  sample(x, f);
+  f.minCoeff(&best);
+  restarts.start(q);
+  CHECK(q == x.col(best));
+}
+
+// What the rule is for: on the goals whose first polish fails, restarts from the best of a
+// sample need fewer evaluations than uniform ones (docs/solvers.md, "Restarts"), and every goal
+// still converges.
+TEST_CASE("restarts from the best of a sample cut the slow goals' evaluations", "[solver][pso_lm]") {
+  const Robot robot = dcmSCdcr();
+  PsoLmParams uniform;
+  uniform.restart_samples = 1;
+  const PsoLmSolver sampled, plain(uniform);
+  Rng rng(31);
+  long long slow_sampled = 0, slow_uniform = 0;
+  int ok = 0, slow = 0;
+  const int n = 400;
+  for (int i = 0; i < n; ++i) {
+    Eigen::VectorXd q(4);
+    for (int j = 0; j < 4; ++j) q[j] = rng.uniform(robot.lowerBounds()[j], robot.upperBounds()[j]);
+    const IkProblem problem(robot, tipPosition(robot, q));
+    SolveOptions o;
+    o.seed = static_cast<std::uint64_t>(i);
+    o.tolerance_mm = 1e-6;
+    o.stop_at_tolerance = true;
+    const SolveResult a = sampled.solve(problem, o), b = plain.solve(problem, o);
+    ok += a.converged();
+    // The same start and first polish: they part at the first restart.
+    if (b.iterations == 0) {
+      CHECK(a.evaluations == b.evaluations);
+      continue;
+    }
+    ++slow;
+    slow_sampled += a.evaluations;
+    slow_uniform += b.evaluations;
+  }
+  CAPTURE(slow, slow_sampled, slow_uniform);
+  CHECK(ok == n);
+  CHECK(slow >= 10);
+  CHECK(slow_sampled < 0.8 * slow_uniform);
 }

@@ -177,7 +177,7 @@ TEST_CASE("descriptions: defaults and listings agree with the structs", "[regist
       CHECK_FALSE(p.doc.empty());
       CHECK_FALSE(p.default_value.empty());
     }
-  CHECK(solverInfo("pso_lm").params.size() == psoParameters().params().size() + lmParameters().params().size() + 1);
+  CHECK(solverInfo("pso_lm").params.size() == psoParameters().params().size() + lmParameters().params().size() + 3);  // polish_every, restart_samples, restart_exclusion
   const std::string list = solverListText();
   CHECK_THAT(list, Catch::Contains("ba (also bat): Bat algorithm (Yang 2010); parameters: f_min, f_max"));
   const std::string md = solverParamsMarkdown();

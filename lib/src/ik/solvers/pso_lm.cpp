@@ -6,6 +6,7 @@
 #include "ik/solvers/lm_run.hpp"
 #include "ik/solvers/param_solver.hpp"
 #include "ik/solvers/pso_swarm.hpp"
+#include "ik/solvers/restarts.hpp"
 
 namespace arcik {
 
@@ -16,8 +17,11 @@ std::string solverName(const PsoLmParams&) { return "pso_lm"; }
 void solverSearch(SearchContext& s, const PsoLmParams& params) {
   detail::Swarm swarm(s, params.pso);
   detail::LevenbergMarquardt lm(s, params.lm);
+  detail::Restarts restarts(s, params);
   Eigen::VectorXd q = swarm.globalBest();
-  swarm.inject(q, lm.run(q));
+  double f = lm.run(q);
+  if (!s.converged()) restarts.addMinimum(q);
+  swarm.inject(q, f);
   double polished = swarm.globalBestObjective();
   int since_polish = 0;
   // Until the budget is spent, or with stop_at_tolerance until converged (the search then stops
@@ -28,13 +32,15 @@ void solverSearch(SearchContext& s, const PsoLmParams& params) {
     if (++since_polish < params.polish_every) continue;
     since_polish = 0;
     // A swarm best that has not improved since the last polish is a local minimum LM already
-    // found: restart from a uniform random point (the swarm has usually collapsed by then, so
-    // its other particles sit in the same basin).
+    // found: restart elsewhere (the swarm has usually collapsed by then, so its other particles
+    // sit in the same basin).
     if (swarm.globalBestObjective() < polished)
       q = swarm.globalBest();
     else
-      s.randomPoint(q);
-    swarm.inject(q, lm.run(q));
+      restarts.start(q);
+    f = lm.run(q);
+    if (!s.converged()) restarts.addMinimum(q);
+    swarm.inject(q, f);
     polished = swarm.globalBestObjective();
   }
 }

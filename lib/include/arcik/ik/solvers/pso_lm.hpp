@@ -1,8 +1,9 @@
 #pragma once
 // The default solver: a PSO swarm explores, Levenberg-Marquardt polishes (a memetic hybrid).
 // After initialisation and then every `polish_every` swarm iterations, LM refines the swarm's
-// best (or, when that has not moved since the last polish, a uniform random point: a restart
-// from another basin); the polished point is handed back to the swarm.
+// best (or, when that has not moved since the last polish, a restart from another basin: the
+// best of a uniform sample away from the minima found so far, or a uniform point); the polished
+// point is handed back to the swarm.
 // Spends the whole budget; with SolveOptions::stop_at_tolerance it stops at the first
 // evaluation within tolerance.
 
@@ -16,6 +17,12 @@ struct PsoLmParams {
   PsoParams pso;           // the global stage (pso.hpp)
   LmParams lm;             // the local stage (levenberg_marquardt.hpp)
   int polish_every = 1;    // swarm iterations between two polishes (>= 1)
+  // Every other restart (the first, third, ...) polishes the best of restart_samples uniform
+  // points that lies farther than restart_exclusion (in units of each variable's range; 0: no
+  // exclusion) from the local minima earlier polishes ended at; the others, and every restart
+  // with restart_samples = 1, a single uniform point.
+  int restart_samples = 20;
+  double restart_exclusion = 0.6;
 
   void validate() const;
 };
