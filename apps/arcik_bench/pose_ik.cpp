@@ -137,11 +137,19 @@ std::vector<MethodRuns> runInterleaved(const std::vector<std::pair<std::string, 
                                        std::size_t queries) {
   std::vector<MethodRuns> runs(methods.size());
   for (std::size_t m = 0; m < methods.size(); ++m) runs[m].name = methods[m].first;
-  // The order rotates from query to query: the method run right after another's has its code
-  // and data warm in the caches, the one after a peer's has not; rotating shares both alike.
+  // The order is a new random permutation for every query (seeded: the same order in every
+  // run): the method run right after another's has its code and data warm in the caches, the
+  // one after a peer's has not. A rotation would share the first place alike but keep each
+  // method's predecessor (in one run the first-listed arcik method, always after Ceres, took
+  // 3-7 % longer at the median than the same code listed after arcik lm).
+  std::vector<std::size_t> order(methods.size());
+  for (std::size_t k = 0; k < order.size(); ++k) order[k] = k;
+  Rng shuffle(0x5eed);
   for (std::size_t i = 0; i < queries; ++i) {
+    for (std::size_t k = order.size(); k > 1; --k)
+      std::swap(order[k - 1], order[static_cast<std::size_t>(shuffle.index(static_cast<int>(k)))]);
     for (std::size_t k = 0; k < methods.size(); ++k) {
-      const std::size_t m = (k + i) % methods.size();
+      const std::size_t m = order[k];
       double work = 0.0;
       const double t0 = nowNs();
       const bool ok = methods[m].second(i, work);
