@@ -48,6 +48,11 @@ TEST_CASE("LM and hybrid parameters are validated", "[solver][lm]") {
   CHECK(lm([](LmParams& p) { p.gradient_tolerance = NAN; }) == "LmParams::gradient_tolerance");
   auto hy = [](auto set) { return fieldOf([&] { PsoLmParams p; set(p); PsoLmSolver s(p); }); };
   CHECK(hy([](PsoLmParams& p) { p.polish_every = 0; }) == "PsoLmParams::polish_every");
+  CHECK(hy([](PsoLmParams& p) { p.restart_samples = 0; }) == "PsoLmParams::restart_samples");
+  CHECK(hy([](PsoLmParams& p) { p.restart_exclusion = -0.1; }) == "PsoLmParams::restart_exclusion");
+  CHECK(hy([](PsoLmParams& p) { p.restart_exclusion = 1.5; }) == "PsoLmParams::restart_exclusion");
+  CHECK(hy([](PsoLmParams& p) { p.restart_exclusion = NAN; }) == "PsoLmParams::restart_exclusion");
+  CHECK(hy([](PsoLmParams& p) { p.restart_samples = 1; p.restart_exclusion = 0.0; }).empty());
   CHECK(hy([](PsoLmParams& p) { p.pso.inertia = -1; }) == "PsoParams::inertia");
   CHECK(hy([](PsoLmParams& p) { p.lm.max_iterations = -3; }) == "LmParams::max_iterations");
 }
