@@ -1,5 +1,8 @@
 #include <catch2/catch.hpp>
+#include <algorithm>
+#include <cmath>
 #include <memory>
+#include <vector>
 
 #include "arcik/errors.hpp"
 #include "arcik/cost/closeness_term.hpp"
@@ -9,6 +12,7 @@
 #include "arcik/kinematics/forward_kinematics.hpp"
 #include "arcik/model/presets.hpp"
 #include "ik/solvers/restarts.hpp"
+#include "support/test_robots.hpp"
 
 using namespace arcik;
 
@@ -164,12 +168,32 @@ TEST_CASE("lm and pso_lm evaluations equal a hand count", "[solver][lm][pso_lm]"
   hp.restart_samples = 1;  // a restart from one uniform point evaluates nothing before its polish
   CHECK(PsoLmSolver(hp).solve(plain, o).evaluations == 7 + 2 * jac + 3 * (7 + 2 * jac));
   CHECK(PsoLmSolver(hp).solve(with_term, o).evaluations == 7 + 2 * jac_term + 3 * (7 + 2 * jac_term));
-  // Restarts from the best of 5 points add 5 each: the first and third restarts of at most 3.
+  // Restarts from the best of 5 points: an iteration is the swarm step (7) and the polish
+  // (2 jac), plus the 5 sample points when it restarts (the swarm's best had not improved).
+  // Pose goals restart from one uniform point: no samples.
   {
     PsoLmParams sampled = hp;
     sampled.restart_samples = 5;
-    const long long extra = PsoLmSolver(sampled).solve(plain, o).evaluations - (7 + 2 * jac + 3 * (7 + 2 * jac));
-    CHECK((extra == 0 || extra == 5 || extra == 10));
+    auto deltas = [&](const IkProblem& problem, int run) {
+      std::vector<long long> d, seen;
+      SolveOptions w = o;
+      w.callback = [&](const IterationInfo& info) {
+        seen.push_back(info.evaluations);
+        return true;
+      };
+      const long long total = PsoLmSolver(sampled).solve(problem, w).evaluations;
+      CAPTURE(seen, total);
+      CHECK(seen.back() == total);
+      for (std::size_t k = 1; k < seen.size(); ++k) d.push_back(seen[k] - seen[k - 1] - run);
+      return d;
+    };
+    const auto position = deltas(plain, 7 + 2 * jac);
+    CHECK(position.size() == 3);
+    CHECK(std::all_of(position.begin(), position.end(), [](long long e) { return e == 0 || e == 5; }));
+    CHECK(std::count(position.begin(), position.end(), 5) >= 1);
+    const IkProblem pose(robot, TipGoal::atPose(kPaperTarget, Eigen::Matrix3d::Identity()));
+    const auto rotation = deltas(pose, 7 + 2 * jac);
+    CHECK(std::all_of(rotation.begin(), rotation.end(), [](long long e) { return e == 0; }));
   }
   // The same counts with stop_at_tolerance (the tolerance is not reached).
   o.stop_at_tolerance = true;
@@ -288,80 +312,139 @@ TEST_CASE("the tests keep runs that start at a saddle", "[solver][lm]") {
 // ------------------------------------------------------------------------------------ restarts
 
 namespace {
+// The exclusion's distance, written out: in units of each variable's range, a full-turn plane
+// (the extensible robot's, [-pi, pi]) the shorter way round.
 double rangeDistance(const Eigen::VectorXd& a, const Eigen::VectorXd& b, const Robot& robot) {
-  return ((a - b).array() / (robot.upperBounds() - robot.lowerBounds()).array()).matrix().norm();
+  double d2 = 0.0;
+  for (int j = 0; j < a.size(); ++j) {
+    const double range = robot.upperBounds()[j] - robot.lowerBounds()[j];
+    double d = std::abs(a[j] - b[j]) / range;
+    bool periodic = false;
+    for (int k = 0; k < robot.numSections(); ++k)
+      periodic = periodic || (robot.section(k).phi_free && robot.phiIndex(k) == j);
+    if (periodic) d = std::min(d, 1.0 - d);
+    d2 += d * d;
+  }
+  return std::sqrt(d2);
 }
 }  // namespace
 
-// The rule, replayed with a second context of the same seed (the same random stream): the first
-// restart draws restart_samples uniform points and starts from the best one outside the
-// exclusion of every minimum recorded; the second is the next uniform point; the third samples
-// again; with every sample point excluded, the best of them.
-TEST_CASE("a restart starts from the best sample point away from the minima, every other one from a uniform point",
-          "[solver][pso_lm]") {
-  const Robot robot = dcmSCdcr();
-  const IkProblem problem(robot, kPaperTarget);
+// The rule, replayed with a second context of the same seed (the same random stream), on a robot
+// whose variables have unequal ranges and full-turn planes: a restart draws restart_samples
+// uniform points and starts from the best one outside the exclusion of every minimum recorded.
+// The minima are placed so that the exclusion's three parts show: one at the best point, one
+// across the periodic wrap from the second best (near only the shorter way round), one at 0.4
+// range units of a length from the third best (near only in range units: 0.4 x 140 mm).
+TEST_CASE("a restart starts from the best sample point away from the minima found", "[solver][pso_lm]") {
+  const Robot robot = testing::extensibleOnPlacedBase(120.0, 60.0, 200.0, Eigen::Vector3d(10.0, -5.0, 20.0));
+  const int n = robot.numVariables();
+  const IkProblem problem(robot, tipPosition(robot, Eigen::VectorXd::Constant(n, 0.0).cwiseMax(robot.lowerBounds())));
   SolveOptions o;
   o.seed = 5;
   PsoLmParams p;
   p.restart_samples = 12;
-  p.restart_exclusion = 0.3;
+  p.restart_exclusion = 0.5;
   SearchContext actual(problem, o), replay(problem, o);
   detail::Restarts restarts(actual, p);
-  auto sample = [&](Eigen::MatrixXd& x, Eigen::VectorXd& f) {
-    x.resize(4, p.restart_samples);
-    f.resize(p.restart_samples);
-    for (int i = 0; i < p.restart_samples; ++i) {
-      replay.randomPoint(x.col(i));
-      f[i] = replay.evaluate(x.col(i));
-    }
-  };
-  Eigen::MatrixXd x;
-  Eigen::VectorXd f;
-  sample(x, f);
-  int best = 0;
-  f.minCoeff(&best);
-  // Minima at the sample's best point: it and its neighbours within 0.3 range units are skipped.
-  restarts.addMinimum(x.col(best));
-  int expected = -1, skipped = 0;
+  Eigen::MatrixXd x(n, p.restart_samples);
+  Eigen::VectorXd f(p.restart_samples);
   for (int i = 0; i < p.restart_samples; ++i) {
-    if (rangeDistance(x.col(i), x.col(best), robot) < p.restart_exclusion) {
-      ++skipped;
-      continue;
+    replay.randomPoint(x.col(i));
+    f[i] = replay.evaluate(x.col(i));
+  }
+  std::vector<int> order(static_cast<std::size_t>(p.restart_samples));
+  for (int i = 0; i < p.restart_samples; ++i) order[static_cast<std::size_t>(i)] = i;
+  std::sort(order.begin(), order.end(), [&](int a, int b) { return f[a] < f[b]; });
+  std::vector<Eigen::VectorXd> minima;
+  minima.push_back(x.col(order[0]));
+  Eigen::VectorXd wrapped = x.col(order[1]);
+  const int phi = robot.phiIndex(0);
+  wrapped[phi] += wrapped[phi] < 0.0 ? 2.0 * kPi - 0.3 : -(2.0 * kPi - 0.3);  // 0.3 rad the short way
+  minima.push_back(wrapped);
+  Eigen::VectorXd along = x.col(order[2]);
+  const int length = robot.lengthIndex(0);
+  along[length] += (along[length] < 130.0 ? 1.0 : -1.0) * 0.4 * 140.0;
+  minima.push_back(along);
+  for (const auto& m : minima) restarts.addMinimum(m);
+  // The three constructed exclusions hold by the written-out distance.
+  REQUIRE(rangeDistance(x.col(order[1]), wrapped, robot) < p.restart_exclusion);
+  REQUIRE((x.col(order[1]) - wrapped).cwiseQuotient(robot.upperBounds() - robot.lowerBounds()).norm() > 0.9);
+  REQUIRE(rangeDistance(x.col(order[2]), along, robot) < p.restart_exclusion);
+  REQUIRE((x.col(order[2]) - along).norm() > 50.0);
+  int expected = -1;
+  for (int i : order) {
+    bool near = false;
+    for (const auto& m : minima) near = near || rangeDistance(x.col(i), m, robot) < p.restart_exclusion;
+    CHECK(restarts.nearMinimum(x.col(i)) == near);
+    if (!near) {
+      expected = i;
+      break;
     }
-    if (expected < 0 || f[i] < f[expected]) expected = i;
   }
   REQUIRE(expected >= 0);
-  CHECK(skipped >= 1);
-  Eigen::VectorXd q(4);
+  CHECK(expected != order[0]);
+  CHECK(expected != order[1]);
+  CHECK(expected != order[2]);
+  Eigen::VectorXd q(n);
   restarts.start(q);
   CHECK(q == x.col(expected));
-  CHECK(rangeDistance(q, x.col(best), robot) >= p.restart_exclusion);
-  // The second restart: the next uniform point.
-  Eigen::VectorXd u(4);
-  replay.randomPoint(u);
+  // The next restart draws the next sample: every point of it a recorded minimum gives the best.
+  Eigen::MatrixXd y(n, p.restart_samples);
+  Eigen::VectorXd g(p.restart_samples);
+  for (int i = 0; i < p.restart_samples; ++i) {
+    replay.randomPoint(y.col(i));
+    g[i] = replay.evaluate(y.col(i));
+    restarts.addMinimum(y.col(i));
+  }
+  int best = 0;
+  g.minCoeff(&best);
   restarts.start(q);
-  CHECK(q == u);
-  // The third: a new sample, every point of which is a recorded minimum: the best of them.
+  CHECK(q == y.col(best));
+}
+
+// The minima are a ring of the latest 64; pose goals restart from uniform points and record none.
+TEST_CASE("restarts keep the latest 64 minima, and pose goals restart uniformly", "[solver][pso_lm]") {
+  const Robot robot = dcmSCdcr();
+  const IkProblem problem(robot, kPaperTarget);
+  SolveOptions o;
+  o.seed = 9;
+  PsoLmParams p;
+  p.restart_exclusion = 0.05;
   {
-    SearchContext look_ahead(problem, o);
-    // Advance a copy of the stream to the third restart's sample: 12 + 1 draws of 4 values.
-    Eigen::VectorXd skip(4);
-    for (int i = 0; i < p.restart_samples + 1; ++i) look_ahead.randomPoint(skip);
-    for (int i = 0; i < p.restart_samples; ++i) {
-      look_ahead.randomPoint(skip);
-      restarts.addMinimum(skip);
+    SearchContext s(problem, o);
+    detail::Restarts restarts(s, p);
+    std::vector<Eigen::VectorXd> points(70, Eigen::VectorXd(4));
+    for (auto& m : points) s.randomPoint(m);
+    for (std::size_t k = 0; k < points.size(); ++k)
+      for (std::size_t l = 0; l < k; ++l) REQUIRE(rangeDistance(points[k], points[l], robot) > 0.05);
+    for (const auto& m : points) restarts.addMinimum(m);
+    for (std::size_t k = 0; k < points.size(); ++k) {
+      CAPTURE(k);
+      CHECK(restarts.nearMinimum(points[k]) == (k >= 6));
     }
   }
-  sample(x, f);
-  f.minCoeff(&best);
-  restarts.start(q);
-  CHECK(q == x.col(best));
+  {
+    Eigen::Matrix3d rotation = Eigen::AngleAxisd(0.4, Eigen::Vector3d::UnitX()).toRotationMatrix();
+    const IkProblem pose(robot, TipGoal::atPose(kPaperTarget, rotation));
+    SearchContext s(pose, o), replay(pose, o);
+    detail::Restarts restarts(s, p);
+    Eigen::VectorXd q(4), u(4);
+    s.randomPoint(q);
+    replay.randomPoint(u);
+    restarts.addMinimum(q);
+    CHECK_FALSE(restarts.nearMinimum(q));
+    for (int k = 0; k < 3; ++k) {
+      restarts.start(q);
+      replay.randomPoint(u);
+      CHECK(q == u);
+    }
+  }
 }
 
 // What the rule is for: on the goals whose first polish fails, restarts from the best of a
-// sample need fewer evaluations than uniform ones (docs/solvers.md, "Restarts"), and every goal
-// still converges.
+// sample need fewer evaluations than uniform ones (docs/solvers.md, "Restarts"), every goal
+// still converges, and the goals that never restart are solved identically. With the target
+// seeds 1-8 instead of 31 the ratio was 0.53-0.67 (0.59 here).
 TEST_CASE("restarts from the best of a sample cut the slow goals' evaluations", "[solver][pso_lm]") {
   const Robot robot = dcmSCdcr();
   PsoLmParams uniform;
@@ -369,8 +452,8 @@ TEST_CASE("restarts from the best of a sample cut the slow goals' evaluations", 
   const PsoLmSolver sampled, plain(uniform);
   Rng rng(31);
   long long slow_sampled = 0, slow_uniform = 0;
-  int ok = 0, slow = 0;
-  const int n = 400;
+  int ok = 0, slow = 0, same = 0;
+  const int n = 2000;
   for (int i = 0; i < n; ++i) {
     Eigen::VectorXd q(4);
     for (int j = 0; j < 4; ++j) q[j] = rng.uniform(robot.lowerBounds()[j], robot.upperBounds()[j]);
@@ -383,7 +466,7 @@ TEST_CASE("restarts from the best of a sample cut the slow goals' evaluations", 
     ok += a.converged();
     // The same start and first polish: they part at the first restart.
     if (b.iterations == 0) {
-      CHECK(a.evaluations == b.evaluations);
+      same += a.evaluations == b.evaluations && a.q == b.q;
       continue;
     }
     ++slow;
@@ -392,6 +475,7 @@ TEST_CASE("restarts from the best of a sample cut the slow goals' evaluations", 
   }
   CAPTURE(slow, slow_sampled, slow_uniform);
   CHECK(ok == n);
-  CHECK(slow >= 10);
+  CHECK(same == n - slow);
+  CHECK(slow >= 50);
   CHECK(slow_sampled < 0.8 * slow_uniform);
 }

@@ -3,9 +3,13 @@
 
 #include <Eigen/Core>
 #include <algorithm>
+#include <cmath>
+#include <limits>
+#include <vector>
 
 #include "arcik/ik/search_context.hpp"
 #include "arcik/ik/solvers/pso_lm.hpp"
+#include "arcik/model/robot.hpp"
 
 namespace arcik::detail {
 
@@ -18,27 +22,41 @@ namespace arcik::detail {
 // Thread safety: not thread-safe; one object per solve call (scratch state).
 class Restarts {
  public:
-  Restarts(SearchContext& s, const PsoLmParams& p) : s_(s), p_(p) {}
+  // Pose goals restart from uniform points: there the best points of a sample lead into the
+  // same deceptive basins of the rotation residual again and again (docs/solvers.md).
+  Restarts(SearchContext& s, const PsoLmParams& p)
+      : s_(s), p_(p), sampled_(p.restart_samples > 1 && s.problem().goal().type != GoalType::pose) {}
 
-  // A local minimum that a polish ended at without converging (the latest kMaxMinima are kept).
+  // A local minimum that a polish ended at, other than the solve's converged best (the latest
+  // kMaxMinima are kept).
   void addMinimum(const Eigen::VectorXd& q) {
-    if (p_.restart_exclusion <= 0.0 || p_.restart_samples == 1) return;
-    if (minima_.cols() == 0) minima_.resize(s_.dim(), kMaxMinima);  // once per solve, at its first failed polish
+    if (p_.restart_exclusion <= 0.0 || !sampled_) return;
+    if (minima_.cols() == 0) {  // once per solve, at its first failed polish
+      minima_.resize(s_.dim(), kMaxMinima);
+      periodic_.assign(static_cast<std::size_t>(s_.dim()), 0);
+      const Robot& robot = s_.problem().robot();
+      for (int k = 0; k < robot.numSections(); ++k) {
+        const Section& section = robot.sections()[static_cast<std::size_t>(k)];
+        if (section.phi_free && section.phi_max - section.phi_min >= 2.0 * kPi)
+          periodic_[static_cast<std::size_t>(robot.phiIndex(k))] = 1;
+      }
+    }
     minima_.col(added_ % kMaxMinima) = q;
     ++added_;
   }
 
   // The start of the next polish into q.
   void start(Eigen::VectorXd& q) {
-    // Every other restart is a uniform point: on pose goals the best of a sample can keep
-    // leading into one deceptive basin, which uniform starts escape.
-    if (p_.restart_samples == 1 || ++count_ % 2 == 0) return s_.randomPoint(q);
+    if (!sampled_) return s_.randomPoint(q);
     if (sample_.cols() == 0) {  // at the first restart: most solves have none
       sample_.resize(s_.dim(), p_.restart_samples);
       f_.resize(p_.restart_samples);
     }
     for (int i = 0; i < sample_.cols(); ++i) s_.randomPoint(sample_.col(i));
     s_.evaluateBatch(sample_, f_);
+    // NaN (a term's) counts as +inf; points past a budget are +inf already.
+    for (int i = 0; i < sample_.cols(); ++i)
+      if (std::isnan(f_[i])) f_[i] = std::numeric_limits<double>::infinity();
     int best = -1, best_any = 0;
     for (int i = 0; i < sample_.cols(); ++i) {
       if (f_[i] < f_[best_any]) best_any = i;
@@ -47,22 +65,34 @@ class Restarts {
     q = sample_.col(best >= 0 ? best : best_any);
   }
 
- private:
-  static constexpr int kMaxMinima = 64;
+  // Whether x lies within restart_exclusion of a recorded minimum: the distance in units of
+  // each variable's range, on a full-turn bending plane the shorter way round.
   bool nearMinimum(const Eigen::Ref<const Eigen::VectorXd>& x) const {
     const double r2 = p_.restart_exclusion * p_.restart_exclusion;
-    for (int k = 0; k < std::min(added_, kMaxMinima); ++k)
-      if (((x - minima_.col(k)).array() / s_.range().array()).square().sum() < r2) return true;
+    const Eigen::VectorXd& range = s_.range();
+    for (int k = 0; k < std::min(added_, kMaxMinima); ++k) {
+      double d2 = 0.0;
+      for (int j = 0; j < x.size(); ++j) {
+        double d = std::abs(x[j] - minima_(j, k)) / range[j];
+        if (periodic_[static_cast<std::size_t>(j)]) d = std::min(d, 1.0 - d);
+        d2 += d * d;
+      }
+      if (d2 < r2) return true;
+    }
     return false;
   }
 
+ private:
+  static constexpr int kMaxMinima = 64;
+
   SearchContext& s_;
   const PsoLmParams& p_;
+  const bool sampled_;  // restarts from the best of a sample (else from a uniform point)
   Eigen::MatrixXd sample_;
   Eigen::VectorXd f_;
-  Eigen::MatrixXd minima_;  // a ring of the minima found, columns [0, min(added_, kMaxMinima))
+  Eigen::MatrixXd minima_;      // a ring of the minima found, columns [0, min(added_, kMaxMinima))
+  std::vector<char> periodic_;  // per variable: a bending plane spanning a full turn
   int added_ = 0;
-  int count_ = 0;           // restarts so far
 };
 
 

@@ -17,10 +17,10 @@ struct PsoLmParams {
   PsoParams pso;           // the global stage (pso.hpp)
   LmParams lm;             // the local stage (levenberg_marquardt.hpp)
   int polish_every = 1;    // swarm iterations between two polishes (>= 1)
-  // Every other restart (the first, third, ...) polishes the best of restart_samples uniform
-  // points that lies farther than restart_exclusion (in units of each variable's range; 0: no
-  // exclusion) from the local minima earlier polishes ended at; the others, and every restart
-  // with restart_samples = 1, a single uniform point.
+  // A restart polishes the best of restart_samples uniform points that lies farther than
+  // restart_exclusion (in units of each variable's range, full-turn planes the short way; 0: no
+  // exclusion) from the local minima earlier polishes ended at. With restart_samples = 1, and
+  // on pose goals whatever it says, a restart polishes one uniform point.
   int restart_samples = 20;
   double restart_exclusion = 0.6;
 
