@@ -402,8 +402,9 @@ TEST_CASE("a restart starts from the best sample point away from the minima foun
   CHECK(q == y.col(best));
 }
 
-// The minima are a ring of the latest 64; pose goals restart from uniform points and record none.
-TEST_CASE("restarts keep the latest 64 minima, and pose goals restart uniformly", "[solver][pso_lm]") {
+// The minima are a ring of the latest 64; pose goals and problems with terms restart from
+// uniform points and record none.
+TEST_CASE("restarts keep the latest 64 minima; pose goals and terms restart uniformly", "[solver][pso_lm]") {
   const Robot robot = dcmSCdcr();
   const IkProblem problem(robot, kPaperTarget);
   SolveOptions o;
@@ -425,18 +426,21 @@ TEST_CASE("restarts keep the latest 64 minima, and pose goals restart uniformly"
   }
   {
     Eigen::Matrix3d rotation = Eigen::AngleAxisd(0.4, Eigen::Vector3d::UnitX()).toRotationMatrix();
-    const IkProblem pose(robot, TipGoal::atPose(kPaperTarget, rotation));
-    SearchContext s(pose, o), replay(pose, o);
-    detail::Restarts restarts(s, p);
-    Eigen::VectorXd q(4), u(4);
-    s.randomPoint(q);
-    replay.randomPoint(u);
-    restarts.addMinimum(q);
-    CHECK_FALSE(restarts.nearMinimum(q));
-    for (int k = 0; k < 3; ++k) {
-      restarts.start(q);
+    IkProblem with_term(robot, kPaperTarget);
+    with_term.addTerm(std::make_shared<ClosenessTerm>(Eigen::VectorXd::Zero(4), 1e-3));
+    for (const IkProblem& problem_k : {IkProblem(robot, TipGoal::atPose(kPaperTarget, rotation)), with_term}) {
+      SearchContext s(problem_k, o), replay(problem_k, o);
+      detail::Restarts restarts(s, p);
+      Eigen::VectorXd q(4), u(4);
+      s.randomPoint(q);
       replay.randomPoint(u);
-      CHECK(q == u);
+      restarts.addMinimum(q);
+      CHECK_FALSE(restarts.nearMinimum(q));
+      for (int k = 0; k < 3; ++k) {
+        restarts.start(q);
+        replay.randomPoint(u);
+        CHECK(q == u);
+      }
     }
   }
 }

@@ -99,7 +99,7 @@ struct Descriptions {
       .add("polish_every", &PsoLmParams::polish_every, R::atLeast(1), "",
            "swarm iterations between two Levenberg-Marquardt polishes")
       .add("restart_samples", &PsoLmParams::restart_samples, R::closed(1, 100000), "Rinnooy Kan & Timmer 1987",
-           "a restart polishes the best of this many uniform points (1: one uniform point; pose goals: always one)")
+           "a restart polishes the best of this many uniform points (1: one uniform point; pose goals and problems with terms: always one)")
       .add("restart_exclusion", &PsoLmParams::restart_exclusion, R::closed(0.0, 1.0), "Rinnooy Kan & Timmer 1987",
            "restart points closer than this (in units of each variable's range) to a local minimum found before are skipped; 0 = none");
 };

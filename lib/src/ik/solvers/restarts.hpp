@@ -22,10 +22,12 @@ namespace arcik::detail {
 // Thread safety: not thread-safe; one object per solve call (scratch state).
 class Restarts {
  public:
-  // Pose goals restart from uniform points: there the best points of a sample lead into the
-  // same deceptive basins of the rotation residual again and again (docs/solvers.md).
+  // Pose goals and problems with terms restart from uniform points: on pose goals the best
+  // points of a sample lead into the same deceptive basins of the rotation residual again and
+  // again, and with a collision penalty each sample point costs a clearance query (docs/solvers.md).
   Restarts(SearchContext& s, const PsoLmParams& p)
-      : s_(s), p_(p), sampled_(p.restart_samples > 1 && s.problem().goal().type != GoalType::pose) {}
+      : s_(s), p_(p),
+        sampled_(p.restart_samples > 1 && s.problem().goal().type != GoalType::pose && s.problem().terms().empty()) {}
 
   // A local minimum that a polish ended at, other than the solve's converged best (the latest
   // kMaxMinima are kept).

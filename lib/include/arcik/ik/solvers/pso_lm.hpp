@@ -20,7 +20,7 @@ struct PsoLmParams {
   // A restart polishes the best of restart_samples uniform points that lies farther than
   // restart_exclusion (in units of each variable's range, full-turn planes the short way; 0: no
   // exclusion) from the local minima earlier polishes ended at. With restart_samples = 1, and
-  // on pose goals whatever it says, a restart polishes one uniform point.
+  // on pose goals and problems with terms whatever it says, a restart polishes one uniform point.
   int restart_samples = 20;
   double restart_exclusion = 0.6;
 
