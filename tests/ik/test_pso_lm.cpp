@@ -483,3 +483,24 @@ TEST_CASE("restarts from the best of a sample cut the slow goals' evaluations", 
   CHECK(slow >= 50);
   CHECK(slow_sampled < 0.8 * slow_uniform);
 }
+
+// With a fixed budget (the paper's experiments) the search goes on after converging, restarting
+// every iteration: from uniform points then, as before, so a solve whose first polish converges
+// is the same bit for bit with or without samples (the samples would cost 20 evaluations a
+// restart: 9162 instead of 6342 per solve on the paper's target).
+TEST_CASE("restarts are uniform points once the solve has converged", "[solver][pso_lm]") {
+  const IkProblem problem(dcmSCdcr(), kPaperTarget);
+  PsoLmParams uniform;
+  uniform.restart_samples = 1;
+  const PsoLmSolver sampled, plain(uniform);
+  int identical = 0;
+  for (int i = 0; i < 20; ++i) {
+    SolveOptions o;
+    o.seed = static_cast<std::uint64_t>(i);
+    o.tolerance_mm = 1e-6;
+    const SolveResult a = sampled.solve(problem, o), b = plain.solve(problem, o);
+    CHECK(a.evaluations > 20 * 80);  // the whole budget: 80 swarm iterations and their polishes
+    identical += a.q == b.q && a.evaluations == b.evaluations && a.history == b.history;
+  }
+  CHECK(identical == 20);
+}

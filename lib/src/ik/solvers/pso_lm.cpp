@@ -20,9 +20,7 @@ void solverSearch(SearchContext& s, const PsoLmParams& params) {
   detail::Restarts restarts(s, params);
   Eigen::VectorXd q = swarm.globalBest();
   double f = lm.run(q);
-  // A polish that did not end at the solve's converged best (with a fixed budget the search
-  // goes on after converging) ended at a local minimum, or at another solution.
-  if (!s.converged() || f > s.bestObjective()) restarts.addMinimum(q);
+  if (!s.converged()) restarts.addMinimum(q);
   swarm.inject(q, f);
   double polished = swarm.globalBestObjective();
   int since_polish = 0;
@@ -41,7 +39,7 @@ void solverSearch(SearchContext& s, const PsoLmParams& params) {
     else
       restarts.start(q);
     f = lm.run(q);
-    if (!s.converged() || f > s.bestObjective()) restarts.addMinimum(q);
+    if (!s.converged()) restarts.addMinimum(q);
     swarm.inject(q, f);
     polished = swarm.globalBestObjective();
   }

@@ -29,8 +29,8 @@ class Restarts {
       : s_(s), p_(p),
         sampled_(p.restart_samples > 1 && s.problem().goal().type != GoalType::pose && s.problem().terms().empty()) {}
 
-  // A local minimum that a polish ended at, other than the solve's converged best (the latest
-  // kMaxMinima are kept).
+  // A local minimum that a polish of a solve not yet converged ended at (the latest kMaxMinima
+  // are kept).
   void addMinimum(const Eigen::VectorXd& q) {
     if (p_.restart_exclusion <= 0.0 || !sampled_) return;
     if (minima_.cols() == 0) {  // once per solve, at its first failed polish
@@ -47,9 +47,10 @@ class Restarts {
     ++added_;
   }
 
-  // The start of the next polish into q.
+  // The start of the next polish into q. Once the solve has converged (a fixed budget goes on
+  // polishing), a uniform point: the sample would look for a basin already found.
   void start(Eigen::VectorXd& q) {
-    if (!sampled_) return s_.randomPoint(q);
+    if (!sampled_ || s_.converged()) return s_.randomPoint(q);
     if (sample_.cols() == 0) {  // at the first restart: most solves have none
       sample_.resize(s_.dim(), p_.restart_samples);
       f_.resize(p_.restart_samples);

@@ -19,8 +19,9 @@ struct PsoLmParams {
   int polish_every = 1;    // swarm iterations between two polishes (>= 1)
   // A restart polishes the best of restart_samples uniform points that lies farther than
   // restart_exclusion (in units of each variable's range, full-turn planes the short way; 0: no
-  // exclusion) from the local minima earlier polishes ended at. With restart_samples = 1, and
-  // on pose goals and problems with terms whatever it says, a restart polishes one uniform point.
+  // exclusion) from the local minima earlier polishes ended at. With restart_samples = 1, on
+  // pose goals and problems with terms whatever it says, and once the solve has converged, a
+  // restart polishes one uniform point.
   int restart_samples = 20;
   double restart_exclusion = 0.6;
 
