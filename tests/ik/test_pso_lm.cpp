@@ -17,6 +17,22 @@
 using namespace arcik;
 
 namespace {
+// The tip of a uniform random configuration of `robot`: a reachable target.
+Eigen::Vector3d randomTarget(const Robot& robot, Rng& rng) {
+  Eigen::VectorXd q(robot.numVariables());
+  for (int j = 0; j < q.size(); ++j) q[j] = rng.uniform(robot.lowerBounds()[j], robot.upperBounds()[j]);
+  return tipPosition(robot, q);
+}
+
+// stop_at_tolerance at 1e-6 mm, seeded with the goal's index.
+SolveOptions tightStop(int i) {
+  SolveOptions o;
+  o.seed = static_cast<std::uint64_t>(i);
+  o.tolerance_mm = 1e-6;
+  o.stop_at_tolerance = true;
+  return o;
+}
+
 std::string fieldOf(const std::function<void()>& f) {
   try {
     f();
@@ -68,12 +84,9 @@ TEST_CASE("the hybrid converges to 1e-6 mm on random reachable targets", "[solve
   int converged = 0;
   const int n = 200;
   for (int i = 0; i < n; ++i) {
-    Eigen::VectorXd q(4);
-    for (int j = 0; j < 4; ++j) q[j] = rng.uniform(robot.lowerBounds()[j], robot.upperBounds()[j]);
-    SolveOptions o;
-    o.seed = static_cast<std::uint64_t>(i);
-    o.tolerance_mm = 1e-6;
-    const SolveResult r = solver.solve(IkProblem(robot, tipPosition(robot, q)), o);
+    SolveOptions o = tightStop(i);
+    o.stop_at_tolerance = false;
+    const SolveResult r = solver.solve(IkProblem(robot, randomTarget(robot, rng)), o);
     converged += r.converged();
     CHECK(robot.withinBounds(r.q));
   }
@@ -267,13 +280,8 @@ TEST_CASE("the tests keep converging runs", "[solver][lm]") {
   int ok_with = 0, ok_without = 0, ok_restarts = 0;
   const int n = 300;
   for (int i = 0; i < n; ++i) {
-    Eigen::VectorXd q(4);
-    for (int j = 0; j < 4; ++j) q[j] = rng.uniform(robot.lowerBounds()[j], robot.upperBounds()[j]);
-    const IkProblem problem(robot, tipPosition(robot, q));
-    SolveOptions o;
-    o.seed = static_cast<std::uint64_t>(i);
-    o.tolerance_mm = 1e-6;
-    o.stop_at_tolerance = true;
+    const IkProblem problem(robot, randomTarget(robot, rng));
+    SolveOptions o = tightStop(i);
     o.iterations = 1;
     ok_with += with.solve(problem, o).converged();
     ok_without += without.solve(problem, o).converged();
@@ -459,13 +467,8 @@ TEST_CASE("restarts from the best of a sample cut the slow goals' evaluations", 
   int ok = 0, slow = 0, same = 0;
   const int n = 2000;
   for (int i = 0; i < n; ++i) {
-    Eigen::VectorXd q(4);
-    for (int j = 0; j < 4; ++j) q[j] = rng.uniform(robot.lowerBounds()[j], robot.upperBounds()[j]);
-    const IkProblem problem(robot, tipPosition(robot, q));
-    SolveOptions o;
-    o.seed = static_cast<std::uint64_t>(i);
-    o.tolerance_mm = 1e-6;
-    o.stop_at_tolerance = true;
+    const IkProblem problem(robot, randomTarget(robot, rng));
+    const SolveOptions o = tightStop(i);
     const SolveResult a = sampled.solve(problem, o), b = plain.solve(problem, o);
     ok += a.converged();
     // The same start and first polish: they part at the first restart.
