@@ -1,6 +1,7 @@
 // The robot model's rules (validateSection) and the scene loader agree: the same bad section
 // is refused by both, at the same section (0-based) and field.
 #include <catch2/catch.hpp>
+#include <algorithm>
 #include <cmath>
 #include <functional>
 #include <string>
@@ -174,4 +175,25 @@ TEST_CASE("ParameterError keeps its field and message apart", "[model][errors]")
   // A message that itself contains ": " stays whole.
   const ParameterError f("x", "a: b");
   CHECK(f.message() == "a: b");
+}
+
+TEST_CASE("periodic variables are the free planes that span a full turn", "[model]") {
+  std::vector<Section> s(3);
+  s[0].phi_free = true;  // [-pi, pi] by default: a full turn
+  s[1].phi_free = true;
+  s[1].phi_min = -1.0;
+  s[1].phi_max = 1.0;
+  s[2].phi_free = true;
+  s[2].length_free = true;
+  s[2].length_min = 50.0;
+  s[2].length_max = 150.0;
+  const Robot robot(s, "three");
+  const std::vector<char>& p = robot.periodicVariables();
+  REQUIRE(static_cast<int>(p.size()) == robot.numVariables());
+  for (int j = 0; j < robot.numVariables(); ++j) {
+    CAPTURE(j);
+    CHECK((p[static_cast<std::size_t>(j)] == 1) == (j == robot.phiIndex(0) || j == robot.phiIndex(2)));
+  }
+  const Robot paper = dcmSCdcr();  // fixed planes
+  CHECK(std::all_of(paper.periodicVariables().begin(), paper.periodicVariables().end(), [](char c) { return c == 0; }));
 }

@@ -117,10 +117,12 @@ Robot::Robot(std::vector<Section> sections, std::string name, RotationConvention
     theta_index_.push_back(static_cast<int>(lo.size()));
     lo.push_back(s.theta_min);
     hi.push_back(s.theta_max);
+    periodic_.push_back(0);
     if (s.phi_free) {
       phi_index_.push_back(static_cast<int>(lo.size()));
       lo.push_back(s.phi_min);
       hi.push_back(s.phi_max);
+      periodic_.push_back(s.phi_max - s.phi_min >= 2.0 * kPi ? 1 : 0);
     } else {
       phi_index_.push_back(-1);
     }
@@ -128,6 +130,7 @@ Robot::Robot(std::vector<Section> sections, std::string name, RotationConvention
       length_index_.push_back(static_cast<int>(lo.size()));
       lo.push_back(s.length_min);
       hi.push_back(s.length_max);
+      periodic_.push_back(0);
       has_extensible_ = true;
     } else {
       length_index_.push_back(-1);

@@ -71,6 +71,9 @@ class Robot {
   int thetaIndex(int k) const { return theta_index_[static_cast<std::size_t>(k)]; }
   int phiIndex(int k) const { return phi_index_[static_cast<std::size_t>(k)]; }
   int lengthIndex(int k) const { return length_index_[static_cast<std::size_t>(k)]; }
+  // Per variable: 1 for a free bending plane spanning a full turn (phi_max - phi_min >= 2 pi),
+  // whose two bounds are one plane, so searches wrap around it instead of stopping at it.
+  const std::vector<char>& periodicVariables() const { return periodic_; }
 
   // Bending angle and plane of section k in configuration q.
   double theta(const Eigen::VectorXd& q, int k) const { return q[thetaIndex(k)]; }
@@ -107,6 +110,7 @@ class Robot {
   RotationConvention rotation_ = RotationConvention::webster_jones;
   std::vector<Section> sections_;
   std::vector<int> theta_index_, phi_index_, length_index_, quarter_turns_;
+  std::vector<char> periodic_;
   std::vector<double> cos_phi_, sin_phi_;
   Eigen::VectorXd lower_, upper_;
   Eigen::Isometry3d base_ = Eigen::Isometry3d::Identity();

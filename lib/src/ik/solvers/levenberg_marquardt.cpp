@@ -56,13 +56,11 @@ LevenbergMarquardt::LevenbergMarquardt(SearchContext& s, const LmParams& params)
       h_(dense_ ? s.dim() : 0, dense_ ? s.dim() : 0), ldlt_(dense_ ? s.dim() : 0),
       frozen_(static_cast<std::size_t>(s.dim())),
       compact_(s.problem().goal().type == GoalType::pose), damping_(Eigen::VectorXd::Ones(s.dim())),
-      periodic_(static_cast<std::size_t>(s.dim()), 0) {
+      periodic_(s.problem().robot().periodicVariables()) {
   const Robot& robot = s.problem().robot();
   for (int k = 0; k < robot.numSections(); ++k) {
     const Section& section = robot.sections()[static_cast<std::size_t>(k)];
     if (section.length_free) damping_[robot.lengthIndex(k)] = 1.0 / (section.length * section.length);
-    if (section.phi_free && section.phi_max - section.phi_min >= 2.0 * kPi)
-      periodic_[static_cast<std::size_t>(robot.phiIndex(k))] = 1;
   }
 }
 

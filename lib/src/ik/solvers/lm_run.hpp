@@ -52,7 +52,7 @@ class LevenbergMarquardt {
   // one radian (both move the tip by about l). Without length variables D = I (Levenberg).
   Eigen::VectorXd damping_;
   // Free bending planes spanning a whole turn: steps wrap around instead of stopping at a bound.
-  std::vector<char> periodic_;
+  const std::vector<char>& periodic_;  // Robot::periodicVariables()
 };
 
 }  // namespace detail

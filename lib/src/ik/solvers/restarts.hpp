@@ -33,16 +33,7 @@ class Restarts {
   // are kept).
   void addMinimum(const Eigen::VectorXd& q) {
     if (p_.restart_exclusion <= 0.0 || !sampled_) return;
-    if (minima_.cols() == 0) {  // once per solve, at its first failed polish
-      minima_.resize(s_.dim(), kMaxMinima);
-      periodic_.assign(static_cast<std::size_t>(s_.dim()), 0);
-      const Robot& robot = s_.problem().robot();
-      for (int k = 0; k < robot.numSections(); ++k) {
-        const Section& section = robot.sections()[static_cast<std::size_t>(k)];
-        if (section.phi_free && section.phi_max - section.phi_min >= 2.0 * kPi)
-          periodic_[static_cast<std::size_t>(robot.phiIndex(k))] = 1;
-      }
-    }
+    if (minima_.cols() == 0) minima_.resize(s_.dim(), kMaxMinima);  // once per solve, at its first failed polish
     minima_.col(added_ % kMaxMinima) = q;
     ++added_;
   }
@@ -73,11 +64,12 @@ class Restarts {
   bool nearMinimum(const Eigen::Ref<const Eigen::VectorXd>& x) const {
     const double r2 = p_.restart_exclusion * p_.restart_exclusion;
     const Eigen::VectorXd& range = s_.range();
+    const std::vector<char>& periodic = s_.problem().robot().periodicVariables();
     for (int k = 0; k < std::min(added_, kMaxMinima); ++k) {
       double d2 = 0.0;
       for (int j = 0; j < x.size(); ++j) {
         double d = std::abs(x[j] - minima_(j, k)) / range[j];
-        if (periodic_[static_cast<std::size_t>(j)]) d = std::min(d, 1.0 - d);
+        if (periodic[static_cast<std::size_t>(j)]) d = std::min(d, 1.0 - d);
         d2 += d * d;
       }
       if (d2 < r2) return true;
@@ -93,10 +85,8 @@ class Restarts {
   const bool sampled_;  // restarts from the best of a sample (else from a uniform point)
   Eigen::MatrixXd sample_;
   Eigen::VectorXd f_;
-  Eigen::MatrixXd minima_;      // a ring of the minima found, columns [0, min(added_, kMaxMinima))
-  std::vector<char> periodic_;  // per variable: a bending plane spanning a full turn
+  Eigen::MatrixXd minima_;  // a ring of the minima found, columns [0, min(added_, kMaxMinima))
   int added_ = 0;
 };
-
 
 }  // namespace arcik::detail
