@@ -72,7 +72,7 @@ void runCollision(Context& ctx) {
   const double rate = static_cast<double>(confined.successes) / confined.runs, tm = median(confined.times);
   const double p99 = percentile(confined.times, 99);
   emit("Confined scene (`scenes/paper_confined.yaml`: 2 spheres of 80 mm, robot radius 10 mm, goal [40, 100, 180] "
-       "mm within 0.01 mm, pso_lm, solveCollisionAware: up to 8 free solves first, then the penalty; and the "
+       "mm within 0.01 mm, pso_lm, solveCollisionAware: up to 128 free solves first, then the penalty; and the "
        "penalty alone), " + std::to_string(seeds) + " seeds:\n\n");
   Table t({"strategy", "seeds", "collision-free within 0.01 mm", "median time", "p90 time", "p99 time", "max time"});
   for (const auto& [name, o] : {std::pair<const char*, const Outcome*>{"rejection first", &confined},

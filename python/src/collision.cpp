@@ -154,6 +154,14 @@ void bindCollision(py::module_& m) {
              auto scratch = c.makeScratch();
              return c.inCollision(x, scratch);
            }, "q"_a)
+      .def("within_margin", [](const CollisionChecker& c, const py::object& q, double margin) {
+             const Eigen::VectorXd x = vectorArg(q, "q", c.robot().numVariables());
+             py::gil_scoped_release release;
+             auto scratch = c.makeScratch();
+             return c.withinMargin(x, scratch, margin);
+           }, "q"_a, "margin"_a,
+           "Whether some capsule comes closer than margin (mm) to an obstacle or a checked capsule: the "
+           "collision penalty at that margin is not 0. Stops at the first such pair.")
       .def("clearance", [](const CollisionChecker& c, const py::object& q) {
              const Eigen::VectorXd x = vectorArg(q, "q", c.robot().numVariables());
              py::gil_scoped_release release;

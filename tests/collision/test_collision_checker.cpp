@@ -167,14 +167,15 @@ TEST_CASE("per-capsule clearances match brute force and the minimum", "[collisio
 
 TEST_CASE("per-section broad phase of the clearances equals brute force", "[collision]") {
   // capsuleClearances with a finite cutoff queries the tree once per section and then filters
-  // per capsule; against every obstacle of a dense world, several cutoffs (negative and 0
-  // included) and capsule counts, with and without self pairs.
+  // per capsule, and withinMargin stops at the first pair below it; against every obstacle of a
+  // dense world, several cutoffs (negative and 0 included) and capsule counts, with and without
+  // self pairs.
   const Robot robot = dcmSCdcr(5.0);
   Rng rng(31);
   std::vector<Obstacle> obs = randomObstacles(300, rng, -150, 250);
   for (int i = 0; i < 300; ++i) obs.push_back(Obstacle::sphere(randomPoint(rng, -200, 400), rng.uniform(1, 8)));
   auto world = std::make_shared<CollisionWorld>(obs);
-  int below = 0;
+  int below = 0, within_yes = 0, within_no = 0;
   for (int per : {1, 3, 8}) {
     CollisionOptions opt;
     opt.capsules_per_section = per;
@@ -193,6 +194,7 @@ TEST_CASE("per-section broad phase of the clearances equals brute force", "[coll
           brute[i] = std::min(brute[i], x);
         }
       addSelfPairs(checker, caps, brute);
+      const double min_brute = *std::min_element(brute.begin(), brute.end());
       for (double cutoff : {-1.0, 0.0, 2.0, 30.0}) {
         checker.capsuleClearances(q, s, cutoff, d);
         REQUIRE(d.size() == caps.size());
@@ -200,10 +202,18 @@ TEST_CASE("per-section broad phase of the clearances equals brute force", "[coll
           CHECK(d[i] == (brute[i] < cutoff ? brute[i] : kInfinity));
           below += brute[i] < cutoff;
         }
+        // The early-exit rejection test: yes exactly when some capsule is below the margin.
+        const bool within = checker.withinMargin(q, s, cutoff);
+        CHECK(within == (min_brute < cutoff));
+        (within ? within_yes : within_no) += 1;
       }
+      // A clearance equal to the margin is not within it (the penalty is 0 there).
+      if (min_brute < kInfinity) CHECK(!checker.withinMargin(q, s, min_brute));
     }
   }
   CHECK(below > 100);  // the worlds are dense enough for the cutoffs to matter
+  CHECK(within_yes > 100);  // both answers occur (36 of the 480 are no)
+  CHECK(within_no > 20);
 }
 
 TEST_CASE("concurrent queries from two threads give identical results", "[collision]") {
@@ -244,4 +254,8 @@ TEST_CASE("checker rejects invalid inputs", "[collision]") {
   const CollisionChecker c(dcmSCdcr(), emptyWorld());
   auto s = c.makeScratch();
   CHECK_THROWS_AS(c.inCollision(Eigen::VectorXd::Zero(3), s), ModelError);
+  CHECK_THROWS_AS(c.withinMargin(Eigen::VectorXd::Zero(3), s, 2.0), ModelError);
+  const Eigen::VectorXd q = dcmSCdcr().straightConfiguration();
+  CHECK_THROWS_AS(c.withinMargin(q, s, kInfinity), ParameterError);
+  CHECK_THROWS_AS(c.withinMargin(q, s, std::nan("")), ParameterError);
 }

@@ -328,6 +328,60 @@ TEST_CASE("collision-aware solve: rejection first, then the penalty", "[collisio
   CHECK_THROWS_AS(solveCollisionAware(solver, setup.problem, setup.checker, o, true, -1), ParameterError);
 }
 
+TEST_CASE("collision-aware solve: in clutter where few free solutions clear, the attempts find one",
+          "[collision][penalty][rejection]") {
+  // 10,000 spheres (radius 2-6 mm) in the workspace, none within 8 mm of one configuration's
+  // backbone: only free solutions near it clear the margin, about one in twenty (the benchmark's
+  // 10,000-sphere world, arcik_bench section 5).
+  const auto robot = std::make_shared<const Robot>(dcmSCdcr(5.0));
+  const Eigen::VectorXd q_ref = (Eigen::VectorXd(4) << 0.9, 1.2, -1.4, 1.0).finished();
+  const Matrix3X backbone = backbonePoints(*robot, q_ref, 50);
+  Rng rng(12024);
+  std::vector<Obstacle> spheres;
+  while (spheres.size() < 10000) {
+    const Eigen::Vector3d c(rng.uniform(-300, 300), rng.uniform(-300, 300), rng.uniform(-20, 400));
+    const double radius = rng.uniform(2.0, 6.0);
+    if ((backbone.colwise() - c).colwise().norm().minCoeff() > radius + 5.0 + 8.0)
+      spheres.push_back(Obstacle::sphere(c, radius));
+  }
+  auto checker = std::make_shared<const CollisionChecker>(robot, std::make_shared<CollisionWorld>(spheres));
+  const IkProblem problem(robot, tipPosition(*robot, q_ref));
+  const double margin = checker->options().safety_margin;
+  auto scratch = checker->makeScratch();
+  std::vector<double> clearances;
+  const PsoLmSolver solver;
+  SolveOptions o;
+  o.iterations = 200;
+  o.stop_at_tolerance = true;
+  int by_attempts = 0, beyond_eight = 0, tried = 0, cleared = 0;
+  for (std::uint64_t seed = 1; seed <= 40; ++seed) {
+    o.seed = seed;
+    const CollisionAwareResult r = solveCollisionAware(solver, problem, checker, o);
+    // By hand: the first of the default number of free solves that clears the margin.
+    int accepted = -1;
+    for (int k = 0; k < kFreeAttempts && accepted < 0; ++k) {
+      SolveOptions a = o;
+      a.seed = deriveSeed(seed, kFreeAttemptStream, static_cast<std::uint64_t>(k));
+      const SolveResult s = solver.solve(problem, a);
+      REQUIRE(s.converged());
+      checker->capsuleClearances(s.q, scratch, margin, clearances);
+      ++tried;
+      if (*std::min_element(clearances.begin(), clearances.end()) < margin) continue;
+      ++cleared;
+      accepted = k;
+      CHECK(r.ik.q == s.q);
+      CHECK(r.success());
+      CHECK(r.clearance_mm >= margin);
+    }
+    by_attempts += accepted >= 0;
+    beyond_eight += accepted >= 8;
+  }
+  INFO(cleared << " of " << tried << " free solutions clear");
+  CHECK(cleared * 8 < tried);   // clear free solutions are rare here...
+  CHECK(by_attempts >= 36);     // ...yet the attempts find one for nine seeds in ten or more,
+  CHECK(beyond_eight >= 10);    // often after more attempts than the previous default of 8
+}
+
 TEST_CASE("collision-aware solve: when no free solution clears the margin, the penalised solve follows",
           "[collision][penalty][rejection]") {
   // A margin no configuration can clear: every attempt is rejected.

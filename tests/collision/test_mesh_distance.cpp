@@ -238,6 +238,8 @@ TEST_CASE("the paper robot over floor plates: no abort, brute-force values", "[c
           checker->capsuleClearances(q, s, cutoff, d);
           for (std::size_t i = 0; i < caps.size(); ++i) CHECK(d[i] == (exact[i] < cutoff ? exact[i] : kInfinity));
         }
+        for (const double margin : {0.0, opt.safety_margin, 20.0})
+          CHECK(checker->withinMargin(q, s, margin) == (min_exact < margin));
         ts->residuals(q, V::Zero(), res);
         for (std::size_t i = 0; i < caps.size(); ++i)
           CHECK(res[static_cast<Eigen::Index>(i)] ==

@@ -2,7 +2,9 @@
 // broad phase against brute force over every checked pair, and robots of tens of thousands of
 // capsules (a stored pair list took 17 GB for 50 sections x 1000 capsules).
 #include <catch2/catch.hpp>
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <string>
 
 #include "arcik/collision/collision_world.hpp"
@@ -94,6 +96,7 @@ TEST_CASE("the self broad phase equals brute force over every checked pair", "[c
         checker.capsuleClearances(q, s, cutoff, d);
         REQUIRE(d.size() == caps.size());
         for (std::size_t i = 0; i < caps.size(); ++i) CHECK(d[i] == (brute[i] < cutoff ? brute[i] : kInfinity));
+        if (std::isfinite(cutoff)) CHECK(checker.withinMargin(q, s, cutoff) == (min_brute < cutoff));
       }
     }
   }

@@ -642,6 +642,55 @@ void CollisionChecker::capsuleClearances(const Eigen::VectorXd& q, Scratch& scra
   clearances(q, scratch, cutoff, out, nullptr);
 }
 
+bool CollisionChecker::withinMargin(const Eigen::VectorXd& q, Scratch& scratch, double margin) const {
+  if (!std::isfinite(margin)) throw ParameterError("margin", "must be a finite number of mm");
+  updateChain(q, scratch);
+  const auto& caps = scratch.capsules;
+  const auto& sph = scratch.spheres;
+  // Obstacles: the broad phase and the skips of obstacleClearances at the cutoff `margin` (a
+  // box gap >= margin bounds the distance from below), stopping at the first distance below it.
+  if (!world_->empty()) {
+    const AabbTree& tree = world_->broadPhase();
+    const int per = options_.capsules_per_section, n = num_capsules_;
+    const double grow = std::max(margin, 0.0);
+    auto& candidates = scratch.candidates;
+    for (int first = 0; first < n; first += per) {
+      const int last = std::min(n, first + per);
+      Aabb group;
+      for (int ci = first; ci < last; ++ci) group.extend(capsuleBounds(caps[static_cast<std::size_t>(ci)]));
+      candidates.clear();
+      tree.visitOverlaps(Aabb(group.min().array() - grow, group.max().array() + grow), [&](int i) {
+        candidates.push_back(i);
+        return true;
+      });
+      for (int ci = first; ci < last && !candidates.empty(); ++ci) {
+        const Capsule& c = caps[static_cast<std::size_t>(ci)];
+        const Aabb box = capsuleBounds(c);
+        for (const int i : candidates) {
+          const Aabb& b = world_->bounds(i);
+          const double gap2 = (box.min() - b.max()).cwiseMax(b.min() - box.max()).cwiseMax(0.0).squaredNorm();
+          if (gap2 > 0.0 && (margin <= 0.0 || gap2 >= margin * margin)) continue;
+          if (world_->signedDistance(c, i, margin) < margin) return true;
+        }
+      }
+    }
+  }
+  if (chain_tree_.empty()) return false;
+  const auto& boxes = scratch.chain_boxes;
+  return !visitSelfLeaves(
+      scratch,
+      [&](int a, int b) {
+        return boxesApart(boxes[static_cast<std::size_t>(a)], boxes[static_cast<std::size_t>(b)], margin);
+      },
+      [&](const ChainNode& a, const ChainNode& b) {
+        return forCheckedPairs(a.first, a.last, b.first, b.last, &a == &b, [&](int i, int j) {
+          if (!pairChecked(i, j)) return true;
+          if (spheresApart(sph[static_cast<std::size_t>(i)], sph[static_cast<std::size_t>(j)], margin)) return true;
+          return !(capsuleDistance(caps[static_cast<std::size_t>(i)], caps[static_cast<std::size_t>(j)]).distance < margin);
+        });
+      });
+}
+
 void CollisionChecker::capsuleContacts(const Eigen::VectorXd& q, Scratch& scratch, double cutoff,
                                        std::vector<double>& out, std::vector<CapsuleContact>& contacts) const {
   clearances(q, scratch, cutoff, out, &scratch.pairs);

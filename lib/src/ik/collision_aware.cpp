@@ -42,8 +42,7 @@ CollisionAwareResult solveCollisionAware(const Solver& solver, const IkProblem& 
     double time_ms = 0.0;
     bool found = false;
     if (options.stop_at_tolerance) {
-      const auto penalty_scratch = penalty->makeScratch();
-      Eigen::VectorXd residuals(penalty->size());
+      const double margin = checker->options().safety_margin;
       SolveOptions o = options;
       for (int k = 0; k < free_attempts; ++k) {
         // The attempts and the penalised solve share the budget: the attempts take at most half.
@@ -63,12 +62,17 @@ CollisionAwareResult solveCollisionAware(const Solver& solver, const IkProblem& 
         // A goal the free problem cannot reach the penalised one cannot either: no more
         // attempts, the penalised solve reports the best residual it finds.
         if (!attempt.converged() && !cancelled) break;
-        // The penalty at q: all its residuals are 0 exactly when every capsule clears
-        // everything by the margin.
-        penalty_scratch->residuals(attempt.q, attempt.tip, residuals);
-        if (cancelled || residuals.isZero(0.0)) {
+        // The penalty at q is 0 exactly when no capsule comes within the margin; the early-exit
+        // test rejects a colliding attempt at its first close pair.
+        const bool clear = !checker->withinMargin(attempt.q, scratch, margin);
+        if (cancelled || clear) {
           r.ik = std::move(attempt);
-          const double value = 0.5 * residuals.squaredNorm();
+          double value = 0.0;
+          if (!clear) {
+            Eigen::VectorXd residuals(penalty->size());
+            penalty->makeScratch()->residuals(r.ik.q, r.ik.tip, residuals);
+            value = 0.5 * residuals.squaredNorm();
+          }
           r.ik.term_values.push_back(value);
           r.ik.objective += value;
           r.ik.evaluations = evaluations;

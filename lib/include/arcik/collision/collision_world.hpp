@@ -169,6 +169,12 @@ class CollisionChecker {
 
   // Whether any capsule touches an obstacle or (when enabled) a non-excluded capsule. Early exit.
   bool inCollision(const Eigen::VectorXd& q, Scratch& scratch) const;
+  // Whether some capsule comes closer than `margin` to an obstacle or a checked capsule: exactly
+  // when capsuleClearances(q, scratch, margin, out) has an entry below `margin`, i.e. when the
+  // collision penalty at that margin is not 0 (a clearance equal to the margin does not count).
+  // Early exit at the first such pair: a rejection test, cheapest where the answer is yes.
+  // ParameterError("margin") unless margin is finite.
+  bool withinMargin(const Eigen::VectorXd& q, Scratch& scratch, double margin) const;
   // The minimum signed clearance over obstacles and self pairs (negative: penetration);
   // kInfinity when there is nothing to collide with.
   double clearance(const Eigen::VectorXd& q, Scratch& scratch) const { return closestPair(q, scratch).distance; }

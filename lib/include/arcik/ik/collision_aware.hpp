@@ -32,8 +32,11 @@ struct CollisionAwareResult {
   bool success() const { return status == CollisionAwareStatus::Success; }
 };
 
-// The default number of penalty-free attempts of solveCollisionAware.
-constexpr int kFreeAttempts = 8;
+// The default number of penalty-free attempts of solveCollisionAware: enough for goals whose
+// free solutions clear the margin only one time in twenty (1 - 0.95^128 > 99.8 %), while a goal
+// none of whose free solutions clears pays 128 free solves and rejection tests before the
+// penalised search, a small part of what that search costs there (docs/collision.md).
+constexpr int kFreeAttempts = 128;
 
 // `penalize`: add a CollisionPenalty built on `checker` to (a copy of) the problem, so the
 // search avoids obstacles; otherwise solve the plain problem and only check the result.
@@ -44,8 +47,8 @@ constexpr int kFreeAttempts = 8;
 // The first that converges with every capsule clear of the obstacles and of itself by the
 // safety margin is the result: the penalty is 0 there, so it is a converged solution of the
 // penalised problem too (term_values gets the penalty's 0). Such a solve costs a few free IK
-// solves and one clearance query, where the penalised search queries the clearances at every
-// evaluation. An attempt that does not converge ends the attempts (the goal is out of the free
+// solves and one early-exit rejection test each (CollisionChecker::withinMargin), where the
+// penalised search queries the clearances at every evaluation. An attempt that does not converge ends the attempts (the goal is out of the free
 // problem's reach too). Otherwise, and when no attempt clears, the penalised solve with
 // options.seed follows: the result of free_attempts = 0 when there is no evaluation cap or
 // time limit; with one, the attempts use at most half of it and the penalised solve the rest.
