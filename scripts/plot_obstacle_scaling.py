@@ -47,8 +47,9 @@ def main(argv):
     a.set_ylabel("solve time / 2-sphere median (log)")
     a.set_title("Collision-aware IK per world (pso_lm, penalty)")
     for i, w in enumerate(worlds):
-        rate = 100 * w['success']
-        a.text(i, med[i] * 1.1, f"{rate:.0f}%" if rate in (0, 100) else f"{rate:.1f}%", ha="center", fontsize=6, rotation=90)
+        rate = 100 * w["success"]
+        label = f"{rate:.0f}%" if rate in (0, 100) else f"{rate:.1f}%"  # 99.5 %, not a rounded 100 %
+        a.text(i, med[i] * 1.1, label, ha="center", fontsize=6, rotation=90)
     a.legend(fontsize=7)
 
     b.bar([i - 0.27 for i in x], evals, 0.27, label="evaluations per solve", color="#2ca02c")

@@ -62,7 +62,9 @@ def test_checker_clearance_and_closest_points(robot):
     inside = arcik.CollisionChecker(robot, arcik.CollisionWorld([arcik.Obstacle.sphere([0, 0, 200], 30)]))
     assert inside.in_collision(straight) and inside.clearance(straight) < 0
     # 20 mm of clearance: within a margin above it, not at or below it.
+    clearance = c.clearance(straight)
     assert c.within_margin(straight, 25.0) and not c.within_margin(straight, 19.0)
+    assert not c.within_margin(straight, clearance) and c.within_margin(straight, np.nextafter(clearance, np.inf))
     assert inside.within_margin(straight, 0.0)
     with pytest.raises(ValueError, match="margin"):
         c.within_margin(straight, float("inf"))

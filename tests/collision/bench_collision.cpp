@@ -33,7 +33,7 @@ TEST_CASE("collision query times", "[.bench][collision_bench]") {
   Rng rng(2024);
   std::vector<Eigen::VectorXd> qs;
   for (int i = 0; i < 2000; ++i) qs.push_back(randomConfig(robot, rng));
-  std::printf("world                 inCollision_us  clearance_us  capsuleClearances(2mm)_us  penalty_objective_us  colliding\n");
+  std::printf("world                 inCollision_us  clearance_us  capsuleClearances(2mm)_us  withinMargin(2mm)_us  penalty_objective_us  colliding\n");
   struct World {
     const char* name;
     std::vector<Obstacle> obstacles;
@@ -66,11 +66,12 @@ TEST_CASE("collision query times", "[.bench][collision_bench]") {
       checker->capsuleClearances(q, s, 2.0, d);
       return d[0];
     });
+    const double t_wm = nsPerCall(qs, [&](const Eigen::VectorXd& q) { return checker->withinMargin(q, s, 2.0) ? 1.0 : 0.0; });
     IkProblem p(robot, Eigen::Vector3d(60, 60, 270));
     p.addTerm(std::make_shared<CollisionPenalty>(checker));
     auto ws = p.makeWorkspace();
     const double t_obj = nsPerCall(qs, [&](const Eigen::VectorXd& q) { return p.objective(q, ws); });
-    std::printf("%-22s %14.2f %13.2f %26.2f %21.2f %9.1f%%\n", w.name, t_in / 1e3, t_cl / 1e3, t_pc / 1e3, t_obj / 1e3,
+    std::printf("%-22s %14.2f %13.2f %26.2f %21.2f %21.2f %9.1f%%\n", w.name, t_in / 1e3, t_cl / 1e3, t_pc / 1e3, t_wm / 1e3, t_obj / 1e3,
                 100.0 * colliding / static_cast<double>(qs.size()));
   }
 }

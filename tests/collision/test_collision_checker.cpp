@@ -207,8 +207,12 @@ TEST_CASE("per-section broad phase of the clearances equals brute force", "[coll
         CHECK(within == (min_brute < cutoff));
         (within ? within_yes : within_no) += 1;
       }
-      // A clearance equal to the margin is not within it (the penalty is 0 there).
-      if (min_brute < kInfinity) CHECK(!checker.withinMargin(q, s, min_brute));
+      // A clearance equal to the margin is not within it (the penalty is 0 there); the next
+      // larger margin is.
+      if (min_brute < kInfinity) {
+        CHECK(!checker.withinMargin(q, s, min_brute));
+        CHECK(checker.withinMargin(q, s, std::nextafter(min_brute, kInfinity)));
+      }
     }
   }
   CHECK(below > 100);  // the worlds are dense enough for the cutoffs to matter

@@ -1,6 +1,7 @@
 #include <catch2/catch.hpp>
 #include <algorithm>
 #include <atomic>
+#include <chrono>
 #include <cmath>
 #include <string>
 
@@ -297,7 +298,7 @@ TEST_CASE("collision-aware solve: rejection first, then the penalty", "[collisio
       a.seed = deriveSeed(seed, kFreeAttemptStream, static_cast<std::uint64_t>(k));
       const SolveResult s = solver.solve(setup.problem, a);
       evaluations += s.evaluations;
-      if (!s.converged()) continue;
+      if (!s.converged()) break;  // as solveCollisionAware: the attempts end
       setup.checker->capsuleClearances(s.q, scratch, margin, clearances);
       if (*std::min_element(clearances.begin(), clearances.end()) < margin) continue;
       found = true;
@@ -354,15 +355,21 @@ TEST_CASE("collision-aware solve: in clutter where few free solutions clear, the
   o.iterations = 200;
   o.stop_at_tolerance = true;
   int by_attempts = 0, beyond_eight = 0, tried = 0, cleared = 0;
+  double reported_ms = 0.0, wall_ms = 0.0;
   for (std::uint64_t seed = 1; seed <= 40; ++seed) {
     o.seed = seed;
+    const auto t0 = std::chrono::steady_clock::now();
     const CollisionAwareResult r = solveCollisionAware(solver, problem, checker, o);
+    wall_ms += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    reported_ms += r.ik.time_ms;
     // By hand: the first of the default number of free solves that clears the margin.
     int accepted = -1;
+    long long attempt_evaluations = 0;
     for (int k = 0; k < kFreeAttempts && accepted < 0; ++k) {
       SolveOptions a = o;
       a.seed = deriveSeed(seed, kFreeAttemptStream, static_cast<std::uint64_t>(k));
       const SolveResult s = solver.solve(problem, a);
+      attempt_evaluations += s.evaluations;
       REQUIRE(s.converged());
       checker->capsuleClearances(s.q, scratch, margin, clearances);
       ++tried;
@@ -373,9 +380,15 @@ TEST_CASE("collision-aware solve: in clutter where few free solutions clear, the
       CHECK(r.success());
       CHECK(r.clearance_mm >= margin);
     }
+    // None cleared: the penalised search followed, after every attempt.
+    if (accepted < 0) CHECK(r.ik.evaluations > attempt_evaluations);
     by_attempts += accepted >= 0;
     beyond_eight += accepted >= 8;
   }
+  // The rejection tests are timed with their attempts: here they are about half of the work,
+  // so without them the reported time would be about half the wall time.
+  CHECK(reported_ms > 0.75 * wall_ms);
+  CHECK(reported_ms <= wall_ms);
   INFO(cleared << " of " << tried << " free solutions clear");
   CHECK(cleared * 8 < tried);   // clear free solutions are rare here...
   CHECK(by_attempts >= 36);     // ...yet the attempts find one for nine seeds in ten or more,
@@ -435,9 +448,18 @@ TEST_CASE("collision-aware solve: when no free solution clears the margin, the p
   std::atomic<bool> stop{true};
   SolveOptions cancelled = o;
   cancelled.stop = &stop;
+  const CollisionPenalty penalty(checker);
+  auto penalty_scratch = penalty.makeScratch();
+  Eigen::VectorXd residuals(penalty.size());
   for (const int attempts : {8, 0}) {
     const CollisionAwareResult x = solveCollisionAware(solver, problem, checker, cancelled, true, attempts);
     CHECK(x.ik.status == SolveStatus::Cancelled);
-    CHECK(x.ik.term_values.size() == 1);
+    REQUIRE(x.ik.term_values.size() == 1);
+    // The margin of 1000 mm cannot be cleared: the penalty's value at the result, not 0.
+    penalty_scratch->residuals(x.ik.q, x.ik.tip, residuals);
+    const double value = 0.5 * residuals.squaredNorm();
+    CHECK(value > 0.0);
+    CHECK(x.ik.term_values[0] == Approx(value));
+    CHECK(x.ik.objective == Approx(0.5 * (x.ik.tip - target).squaredNorm() + value));
   }
 }

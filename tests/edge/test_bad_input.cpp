@@ -86,6 +86,7 @@ TEST_CASE("E5 NaN and inf are refused at every checked library entry point", "[e
   const auto checker = sphereChecker();
   auto scratch = checker->makeScratch();
   CHECK_THROWS_AS(checker->inCollision(nan_q, scratch), ModelError);
+  CHECK_THROWS_AS(checker->withinMargin(nan_q, scratch, 2.0), ModelError);
   CHECK_THROWS_AS(checker->clearance(inf_q, scratch), ModelError);
   CHECK_THROWS_WITH(checker->closestPair(nan_q, scratch), Catch::Contains("finite"));
   const MotionPlanner planner(checker);

@@ -596,7 +596,8 @@ ClosestPair CollisionChecker::closestPair(const Eigen::VectorXd& q, Scratch& scr
 // capsule: the obstacles whose boxes come within the cutoff of the section's capsules' box
 // (per axis: a superset of those within the cutoff of any of its capsules), then per capsule
 // the exact distance of each candidate whose box is not already farther than the best so far.
-// Same minimum as nearest (the order of visits cannot change a minimum).
+// Same minimum as nearest (the order of visits cannot change a minimum). withinMargin repeats
+// this loop with an early exit: change both together.
 void CollisionChecker::obstacleClearances(const std::vector<Capsule>& caps, double cutoff, std::vector<int>& candidates,
                                           std::vector<double>& out, std::vector<int>* who) const {
   const AabbTree& tree = world_->broadPhase();
@@ -649,6 +650,8 @@ bool CollisionChecker::withinMargin(const Eigen::VectorXd& q, Scratch& scratch, 
   const auto& sph = scratch.spheres;
   // Obstacles: the broad phase and the skips of obstacleClearances at the cutoff `margin` (a
   // box gap >= margin bounds the distance from below), stopping at the first distance below it.
+  // Keep both in step: "exactly when capsuleClearances has an entry below the margin" rests on
+  // the same candidates, skips and signedDistance bound (the self pairs: those of clearances).
   if (!world_->empty()) {
     const AabbTree& tree = world_->broadPhase();
     const int per = options_.capsules_per_section, n = num_capsules_;
@@ -686,7 +689,8 @@ bool CollisionChecker::withinMargin(const Eigen::VectorXd& q, Scratch& scratch, 
         return forCheckedPairs(a.first, a.last, b.first, b.last, &a == &b, [&](int i, int j) {
           if (!pairChecked(i, j)) return true;
           if (spheresApart(sph[static_cast<std::size_t>(i)], sph[static_cast<std::size_t>(j)], margin)) return true;
-          return !(capsuleDistance(caps[static_cast<std::size_t>(i)], caps[static_cast<std::size_t>(j)]).distance < margin);
+          const PairDistance d = capsuleDistance(caps[static_cast<std::size_t>(i)], caps[static_cast<std::size_t>(j)]);
+          return !(d.distance < margin);
         });
       });
 }

@@ -1,6 +1,7 @@
 #include "arcik/ik/collision_aware.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <cstdio>
 
 #include "arcik/cost/collision_penalty.hpp"
@@ -63,8 +64,10 @@ CollisionAwareResult solveCollisionAware(const Solver& solver, const IkProblem& 
         // attempts, the penalised solve reports the best residual it finds.
         if (!attempt.converged() && !cancelled) break;
         // The penalty at q is 0 exactly when no capsule comes within the margin; the early-exit
-        // test rejects a colliding attempt at its first close pair.
+        // test rejects a colliding attempt at its first close pair. Its time is the attempt's.
+        const auto test_start = std::chrono::steady_clock::now();
         const bool clear = !checker->withinMargin(attempt.q, scratch, margin);
+        time_ms += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - test_start).count();
         if (cancelled || clear) {
           r.ik = std::move(attempt);
           double value = 0.0;

@@ -33,9 +33,10 @@ struct CollisionAwareResult {
 };
 
 // The default number of penalty-free attempts of solveCollisionAware: enough for goals whose
-// free solutions clear the margin only one time in twenty (1 - 0.95^128 > 99.8 %), while a goal
-// none of whose free solutions clears pays 128 free solves and rejection tests before the
-// penalised search, a small part of what that search costs there (docs/collision.md).
+// free solutions clear the margin only one time in twenty (1 - 0.95^128 > 99.8 %). A goal none
+// of whose free solutions clears pays 128 free solves and rejection tests before the penalised
+// search: little where that search is slow (cluttered worlds), but where it is quick (a few
+// large obstacles) the attempts can cost more than it; pass 8 there (docs/collision.md).
 constexpr int kFreeAttempts = 128;
 
 // `penalize`: add a CollisionPenalty built on `checker` to (a copy of) the problem, so the
@@ -48,11 +49,13 @@ constexpr int kFreeAttempts = 128;
 // safety margin is the result: the penalty is 0 there, so it is a converged solution of the
 // penalised problem too (term_values gets the penalty's 0). Such a solve costs a few free IK
 // solves and one early-exit rejection test each (CollisionChecker::withinMargin), where the
-// penalised search queries the clearances at every evaluation. An attempt that does not converge ends the attempts (the goal is out of the free
-// problem's reach too). Otherwise, and when no attempt clears, the penalised solve with
+// penalised search queries the clearances at every evaluation. An attempt that does not
+// converge ends the attempts (the goal is out of the free problem's reach too). Otherwise, and
+// when no attempt clears, the penalised solve with
 // options.seed follows: the result of free_attempts = 0 when there is no evaluation cap or
 // time limit; with one, the attempts use at most half of it and the penalised solve the rest.
-// The result's evaluations and time_ms count every attempt; its iterations and history are
+// The result's evaluations and time_ms count every attempt (time_ms with its rejection test,
+// as does the half of a time limit); its iterations and history are
 // its last solve's. A cancelled attempt (options.stop) ends the call with its result, the
 // penalty's value added to its objective and term_values.
 //
