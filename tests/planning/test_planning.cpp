@@ -106,6 +106,14 @@ TEST_CASE("validity checker agrees with the collision world", "[planning][collis
   CHECK(valid < n);
   Eigen::VectorXd out = Eigen::VectorXd::Constant(4, 3.0);  // outside the +-2pi/3 bounds
   CHECK_FALSE(vc.isValid(out));
+  // At the boundary: a clearance equal to the margin is invalid, one just above it valid.
+  const Eigen::VectorXd q = (Eigen::VectorXd(4) << -1.0, 0.0, 0.0, 0.0).finished();  // the scene's start
+  const double c = checker->clearance(q, scratch);
+  REQUIRE(c > 0.0);
+  const auto si = mp.spaceInformation();
+  const CollisionValidityChecker at(si, checker, c), below(si, checker, std::nextafter(c, 0.0));
+  CHECK_FALSE(at.isValid(q));
+  CHECK(below.isValid(q));
 }
 
 TEST_CASE("the motion step bounds how far the tube moves", "[planning]") {

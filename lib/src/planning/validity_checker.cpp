@@ -92,7 +92,10 @@ bool CollisionValidityChecker::isValid(const Eigen::VectorXd& q) const {
   if (!robot.withinBounds(q) || !withinTendonLimits(robot, q)) return false;
   auto lease = pool_->borrow();
   if (margin_ == 0.0) return !pool_->checker().inCollision(q, *lease);
-  return pool_->checker().clearance(q, *lease) > margin_;
+  // clearance > margin, i.e. no capsule at or below it: no capsule below the next double up.
+  // The same answer as the full clearance query, which finds the minimum, but the test stops
+  // at the first pair that decides it.
+  return !pool_->checker().withinMargin(q, *lease, std::nextafter(margin_, kInfinity));
 }
 
 double CollisionValidityChecker::clearance(const Eigen::VectorXd& q) const {
