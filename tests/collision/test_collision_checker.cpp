@@ -250,6 +250,51 @@ TEST_CASE("concurrent queries from two threads give identical results", "[collis
   CHECK(b == serial);
 }
 
+TEST_CASE("withinMargin at a margin equal to a clearance: no pair is skipped by rounding", "[collision]") {
+  // A margin equal to a pair's distance is not within it, the next double up is, whatever the
+  // bounds the skips compare (boxes, bounding spheres) round to. Obstacles just beyond a
+  // capsule's box face (where a box gap and the distance nearly agree), and self pairs of the
+  // straight robot (distance exactly 89, 44 and 29 mm).
+  const Robot robot = dcmSCdcr(5.0);
+  Rng rng(7);
+  CollisionOptions no_self;
+  no_self.self_collision = false;
+  int placed = 0;
+  for (int t = 0; t < 400; ++t) {
+    const Eigen::VectorXd q = randomConfig(robot, rng);
+    const std::vector<Capsule> caps = capsuleChain(robot, q, no_self.capsules_per_section);
+    const Capsule& c = caps[caps.size() - 1 - static_cast<std::size_t>(rng.index(3))];
+    const int axis = rng.index(2) ? 0 : 2;
+    const bool up = rng.index(2);
+    Eigen::Vector3d centre = (up ? (c.a[axis] > c.b[axis]) : (c.a[axis] < c.b[axis])) ? c.a : c.b;
+    const double radius = rng.uniform(1, 20);
+    centre[axis] += (up ? 1 : -1) * (c.radius + radius + rng.uniform(0.1, 5));
+    const Obstacle o = t % 2 ? Obstacle::sphere(centre, radius) : Obstacle::capsule(at(centre), radius, 0.0);
+    const auto world = std::make_shared<CollisionWorld>(std::vector<Obstacle>{o});
+    const CollisionChecker checker(robot, world, no_self);
+    auto s = checker.makeScratch();
+    double d = kInfinity;
+    for (const Capsule& k : caps) d = std::min(d, world->distance(k, 0).distance);
+    CHECK(checker.clearance(q, s) == d);  // (negative where the obstacle reaches another capsule)
+    CHECK_FALSE(checker.withinMargin(q, s, d));
+    CHECK(checker.withinMargin(q, s, std::nextafter(d, kInfinity)));
+    placed += d > 0.0;
+  }
+  CHECK(placed > 200);  // most just beyond the face
+  for (const int per : {1, 2, 3}) {
+    CollisionOptions opt;
+    opt.capsules_per_section = per;
+    const CollisionChecker checker(dcmSCdcr(0.5), emptyWorld(), opt);
+    auto s = checker.makeScratch();
+    const Eigen::VectorXd q = checker.robot().straightConfiguration();
+    const double d = checker.clearance(q, s);
+    INFO(per << " capsules per section: clearance " << d);
+    CHECK(d > 0.0);
+    CHECK_FALSE(checker.withinMargin(q, s, d));
+    CHECK(checker.withinMargin(q, s, std::nextafter(d, kInfinity)));
+  }
+}
+
 TEST_CASE("checker rejects invalid inputs", "[collision]") {
   CHECK_THROWS_AS(CollisionChecker(dcmSCdcr(), nullptr), ParameterError);
   CollisionOptions bad;

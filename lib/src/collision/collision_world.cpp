@@ -648,14 +648,17 @@ bool CollisionChecker::withinMargin(const Eigen::VectorXd& q, Scratch& scratch, 
   updateChain(q, scratch);
   const auto& caps = scratch.capsules;
   const auto& sph = scratch.spheres;
-  // Obstacles: the broad phase and the skips of obstacleClearances at the cutoff `margin` (a
-  // box gap >= margin bounds the distance from below), stopping at the first distance below it.
-  // Keep both in step: "exactly when capsuleClearances has an entry below the margin" rests on
-  // the same candidates, skips and signedDistance bound (the self pairs: those of clearances).
+  // The skips compare lower bounds computed from boxes and bounding spheres, which can round a
+  // few ulps above the distance they bound: they skip only beyond a nanometre above the margin,
+  // so no pair whose computed distance is below the margin is ever skipped (the distances
+  // themselves are compared with the margin exactly).
+  const double skip = margin + 1e-6 + 1e-9 * std::abs(margin);
+  // Obstacles: the per-section broad phase of obstacleClearances (keep the two in step),
+  // stopping at the first distance below the margin.
   if (!world_->empty()) {
     const AabbTree& tree = world_->broadPhase();
     const int per = options_.capsules_per_section, n = num_capsules_;
-    const double grow = std::max(margin, 0.0);
+    const double grow = std::max(skip, 0.0);
     auto& candidates = scratch.candidates;
     for (int first = 0; first < n; first += per) {
       const int last = std::min(n, first + per);
@@ -672,7 +675,7 @@ bool CollisionChecker::withinMargin(const Eigen::VectorXd& q, Scratch& scratch, 
         for (const int i : candidates) {
           const Aabb& b = world_->bounds(i);
           const double gap2 = (box.min() - b.max()).cwiseMax(b.min() - box.max()).cwiseMax(0.0).squaredNorm();
-          if (gap2 > 0.0 && (margin <= 0.0 || gap2 >= margin * margin)) continue;
+          if (gap2 > 0.0 && (skip <= 0.0 || gap2 >= skip * skip)) continue;
           if (world_->signedDistance(c, i, margin) < margin) return true;
         }
       }
@@ -683,12 +686,12 @@ bool CollisionChecker::withinMargin(const Eigen::VectorXd& q, Scratch& scratch, 
   return !visitSelfLeaves(
       scratch,
       [&](int a, int b) {
-        return boxesApart(boxes[static_cast<std::size_t>(a)], boxes[static_cast<std::size_t>(b)], margin);
+        return boxesApart(boxes[static_cast<std::size_t>(a)], boxes[static_cast<std::size_t>(b)], skip);
       },
       [&](const ChainNode& a, const ChainNode& b) {
         return forCheckedPairs(a.first, a.last, b.first, b.last, &a == &b, [&](int i, int j) {
           if (!pairChecked(i, j)) return true;
-          if (spheresApart(sph[static_cast<std::size_t>(i)], sph[static_cast<std::size_t>(j)], margin)) return true;
+          if (spheresApart(sph[static_cast<std::size_t>(i)], sph[static_cast<std::size_t>(j)], skip)) return true;
           const PairDistance d = capsuleDistance(caps[static_cast<std::size_t>(i)], caps[static_cast<std::size_t>(j)]);
           return !(d.distance < margin);
         });

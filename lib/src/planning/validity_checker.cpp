@@ -92,10 +92,12 @@ bool CollisionValidityChecker::isValid(const Eigen::VectorXd& q) const {
   if (!robot.withinBounds(q) || !withinTendonLimits(robot, q)) return false;
   auto lease = pool_->borrow();
   if (margin_ == 0.0) return !pool_->checker().inCollision(q, *lease);
-  // clearance > margin, i.e. no capsule at or below it: no capsule below the next double up.
-  // The same answer as the full clearance query, which finds the minimum, but the test stops
-  // at the first pair that decides it.
-  return !pool_->checker().withinMargin(q, *lease, std::nextafter(margin_, kInfinity));
+  // clearance > margin, i.e. no pair at or below it: no pair below the next double up. The
+  // early-exit test stops at the first pair that decides it, where the clearance query finds
+  // the minimum (and both skip by bounds that can round a few ulps: only then can they differ).
+  const double above = std::nextafter(margin_, kInfinity);
+  if (!std::isfinite(above)) return pool_->checker().clearance(q, *lease) > margin_;
+  return !pool_->checker().withinMargin(q, *lease, above);
 }
 
 double CollisionValidityChecker::clearance(const Eigen::VectorXd& q) const {

@@ -169,11 +169,13 @@ class CollisionChecker {
 
   // Whether any capsule touches an obstacle or (when enabled) a non-excluded capsule. Early exit.
   bool inCollision(const Eigen::VectorXd& q, Scratch& scratch) const;
-  // Whether some capsule comes closer than `margin` to an obstacle or a checked capsule: exactly
-  // when capsuleClearances(q, scratch, margin, out) has an entry below `margin`, i.e. when the
-  // collision penalty at that margin is not 0 (a clearance equal to the margin does not count).
-  // Early exit at the first such pair: a rejection test, cheapest where the answer is yes.
-  // ParameterError("margin") unless margin is finite.
+  // Whether some capsule comes closer than `margin` to an obstacle or a checked capsule: whether
+  // some checked pair's signed distance (the same bits as every clearance query's) is below
+  // `margin`; a clearance equal to the margin does not count. That is when capsuleClearances(q,
+  // scratch, margin, out) has an entry below `margin` and the collision penalty at that margin is
+  // not 0, except within rounding: their skips may drop a pair whose distance lies within a few
+  // ulps of the cutoff, withinMargin's never do. Early exit at the first such pair: a rejection
+  // test, cheapest where the answer is yes. ParameterError("margin") unless margin is finite.
   bool withinMargin(const Eigen::VectorXd& q, Scratch& scratch, double margin) const;
   // The minimum signed clearance over obstacles and self pairs (negative: penetration);
   // kInfinity when there is nothing to collide with.
