@@ -495,6 +495,14 @@ inline bool spheresApart(const Eigen::Vector4d& a, const Eigen::Vector4d& b, dou
   return reach <= 0.0 || (a.head<3>() - b.head<3>()).squaredNorm() >= reach * reach;
 }
 
+// Whether the gap between two boxes alone shows that whatever they hold is at least `bound`
+// apart: a positive gap of at least the bound (any positive gap when bound <= 0). The gap is a
+// lower bound of the distance (as in AabbTree::visitNear), compared squared.
+inline bool gapAtLeast(const Aabb& a, const Aabb& b, double bound) {
+  const double gap2 = (a.min() - b.max()).cwiseMax(b.min() - a.max()).cwiseMax(0.0).squaredNorm();
+  return gap2 > 0.0 && (bound <= 0.0 || gap2 >= bound * bound);
+}
+
 // Whether two boxes are more than 0 and at least `gap` apart (then so are the capsules in them).
 inline bool boxesApart(const Aabb& a, const Aabb& b, double gap) {
   const double d = aabbDistance(a, b);
@@ -596,13 +604,33 @@ ClosestPair CollisionChecker::closestPair(const Eigen::VectorXd& q, Scratch& scr
 // capsule: the obstacles whose boxes come within the cutoff of the section's capsules' box
 // (per axis: a superset of those within the cutoff of any of its capsules), then per capsule
 // the exact distance of each candidate whose box is not already farther than the best so far.
-// Same minimum as nearest (the order of visits cannot change a minimum). withinMargin repeats
-// this loop with an early exit: change both together.
+// Same minimum as nearest (the order of visits cannot change a minimum).
 void CollisionChecker::obstacleClearances(const std::vector<Capsule>& caps, double cutoff, std::vector<int>& candidates,
                                           std::vector<double>& out, std::vector<int>* who) const {
+  visitSectionCandidates(caps, std::max(cutoff, 0.0), candidates, [&](int ci, const Capsule& c, const Aabb& box) {
+    double best = cutoff;  // only distances below the cutoff count
+    int found = -1;
+    for (const int i : candidates) {
+      if (gapAtLeast(box, world_->bounds(i), best)) continue;
+      const double d = world_->signedDistance(c, i, best);
+      if (d < best) {
+        best = d;
+        found = i;
+      }
+    }
+    if (found >= 0) {
+      out[static_cast<std::size_t>(ci)] = best;
+      if (who) (*who)[static_cast<std::size_t>(ci)] = found;
+    }
+    return true;
+  });
+}
+
+template <class Visit>
+bool CollisionChecker::visitSectionCandidates(const std::vector<Capsule>& caps, double grow, std::vector<int>& candidates,
+                                              Visit&& visit) const {
   const AabbTree& tree = world_->broadPhase();
   const int per = options_.capsules_per_section, n = static_cast<int>(caps.size());
-  const double grow = std::max(cutoff, 0.0);
   for (int first = 0; first < n; first += per) {
     const int last = std::min(n, first + per);
     Aabb group;
@@ -616,26 +644,10 @@ void CollisionChecker::obstacleClearances(const std::vector<Capsule>& caps, doub
     if (candidates.empty()) continue;
     for (int ci = first; ci < last; ++ci) {
       const Capsule& c = caps[static_cast<std::size_t>(ci)];
-      const Aabb box = capsuleBounds(c);
-      double best = cutoff;  // only distances below the cutoff count
-      int found = -1;
-      for (const int i : candidates) {
-        const Aabb& b = world_->bounds(i);
-        // The boxes' squared gap: a lower bound of the distance (as in AabbTree::visitNear).
-        const double gap2 = (box.min() - b.max()).cwiseMax(b.min() - box.max()).cwiseMax(0.0).squaredNorm();
-        if (gap2 > 0.0 && (best <= 0.0 || gap2 >= best * best)) continue;
-        const double d = world_->signedDistance(c, i, best);
-        if (d < best) {
-          best = d;
-          found = i;
-        }
-      }
-      if (found >= 0) {
-        out[static_cast<std::size_t>(ci)] = best;
-        if (who) (*who)[static_cast<std::size_t>(ci)] = found;
-      }
+      if (!visit(ci, c, capsuleBounds(c))) return false;
     }
   }
+  return true;
 }
 
 void CollisionChecker::capsuleClearances(const Eigen::VectorXd& q, Scratch& scratch, double cutoff,
@@ -653,34 +665,17 @@ bool CollisionChecker::withinMargin(const Eigen::VectorXd& q, Scratch& scratch, 
   // so no pair whose computed distance is below the margin is ever skipped (the distances
   // themselves are compared with the margin exactly).
   const double skip = margin + 1e-6 + 1e-9 * std::abs(margin);
-  // Obstacles: the per-section broad phase of obstacleClearances (keep the two in step),
-  // stopping at the first distance below the margin.
-  if (!world_->empty()) {
-    const AabbTree& tree = world_->broadPhase();
-    const int per = options_.capsules_per_section, n = num_capsules_;
-    const double grow = std::max(skip, 0.0);
-    auto& candidates = scratch.candidates;
-    for (int first = 0; first < n; first += per) {
-      const int last = std::min(n, first + per);
-      Aabb group;
-      for (int ci = first; ci < last; ++ci) group.extend(capsuleBounds(caps[static_cast<std::size_t>(ci)]));
-      candidates.clear();
-      tree.visitOverlaps(Aabb(group.min().array() - grow, group.max().array() + grow), [&](int i) {
-        candidates.push_back(i);
-        return true;
-      });
-      for (int ci = first; ci < last && !candidates.empty(); ++ci) {
-        const Capsule& c = caps[static_cast<std::size_t>(ci)];
-        const Aabb box = capsuleBounds(c);
-        for (const int i : candidates) {
-          const Aabb& b = world_->bounds(i);
-          const double gap2 = (box.min() - b.max()).cwiseMax(b.min() - box.max()).cwiseMax(0.0).squaredNorm();
-          if (gap2 > 0.0 && (skip <= 0.0 || gap2 >= skip * skip)) continue;
-          if (world_->signedDistance(c, i, margin) < margin) return true;
+  // Obstacles: the per-section broad phase of obstacleClearances, stopping at the first
+  // distance below the margin.
+  if (!world_->empty() &&
+      !visitSectionCandidates(caps, std::max(skip, 0.0), scratch.candidates, [&](int, const Capsule& c, const Aabb& box) {
+        for (const int i : scratch.candidates) {
+          if (gapAtLeast(box, world_->bounds(i), skip)) continue;
+          if (world_->signedDistance(c, i, margin) < margin) return false;  // within: stop
         }
-      }
-    }
-  }
+        return true;
+      }))
+    return true;
   if (chain_tree_.empty()) return false;
   const auto& boxes = scratch.chain_boxes;
   return !visitSelfLeaves(

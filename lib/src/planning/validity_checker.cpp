@@ -74,7 +74,10 @@ void CollisionValidityChecker::ScratchPool::giveBack(std::unique_ptr<CollisionCh
 
 CollisionValidityChecker::CollisionValidityChecker(const ompl::base::SpaceInformationPtr& si,
                                                    std::shared_ptr<const CollisionChecker> checker, double margin_mm)
-    : ompl::base::StateValidityChecker(si), margin_(margin_mm), dim_(static_cast<int>(si->getStateDimension())),
+    : ompl::base::StateValidityChecker(si),
+      margin_(margin_mm),
+      above_margin_(std::nextafter(margin_mm, kInfinity)),
+      dim_(static_cast<int>(si->getStateDimension())),
       pool_(std::make_unique<ScratchPool>(checker ? checker : throw ParameterError("checker", "must not be null"))) {
   require(std::isfinite(margin_mm) && margin_mm >= 0.0, "margin_mm", "must be a finite number >= 0");
   if (pool_->checker().robot().numVariables() != dim_)
@@ -95,9 +98,8 @@ bool CollisionValidityChecker::isValid(const Eigen::VectorXd& q) const {
   // clearance > margin, i.e. no pair at or below it: no pair below the next double up. The
   // early-exit test stops at the first pair that decides it, where the clearance query finds
   // the minimum (and both skip by bounds that can round a few ulps: only then can they differ).
-  const double above = std::nextafter(margin_, kInfinity);
-  if (!std::isfinite(above)) return pool_->checker().clearance(q, *lease) > margin_;
-  return !pool_->checker().withinMargin(q, *lease, above);
+  if (!std::isfinite(above_margin_)) return pool_->checker().clearance(q, *lease) > margin_;
+  return !pool_->checker().withinMargin(q, *lease, above_margin_);
 }
 
 double CollisionValidityChecker::clearance(const Eigen::VectorXd& q) const {

@@ -226,6 +226,13 @@ class CollisionChecker {
   void updateChain(const Eigen::VectorXd& q, Scratch& scratch) const;
   // `who`, when given, receives per capsule the pair of its entry in `out`: an obstacle index
   // >= 0, -2 - j for the self pair with capsule j, -1 for none.
+  // Per section, the obstacles whose boxes overlap its capsules' box grown by `grow` (into
+  // candidates), then visit(ci, capsule, its box) for each of the section's capsules when there
+  // are any; stops and returns false when visit returns false. The broad phase of
+  // obstacleClearances and withinMargin.
+  template <class Visit>
+  bool visitSectionCandidates(const std::vector<Capsule>& caps, double grow, std::vector<int>& candidates,
+                              Visit&& visit) const;
   void obstacleClearances(const std::vector<Capsule>& caps, double cutoff, std::vector<int>& candidates,
                           std::vector<double>& out, std::vector<int>* who) const;
   void clearances(const Eigen::VectorXd& q, Scratch& scratch, double cutoff, std::vector<double>& out,

@@ -56,6 +56,7 @@ class CollisionValidityChecker : public ompl::base::StateValidityChecker {
 
  private:
   double margin_;
+  double above_margin_;  // the next double above margin_: isValid asks withinMargin there
   int dim_;
   class ScratchPool;  // collision scratch buffers handed out to whichever thread asks
   std::unique_ptr<ScratchPool> pool_;
